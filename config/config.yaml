@@ -132,3 +132,107 @@ studies:
     grid: {step: 2.945e+10, first: 1, last: 70}
     omegas: [1.95]
     fixed: {fp: 3.1e-2, b: 0.25, x0: 0.5}
+
+  # --- Regime maps (omega x one parameter) and continuation sweeps (issue 7) ---------------
+  # A map is a study over a grid of omegas with `map: true`; each omega's row of values runs
+  # as one batch job (`batch`), which saves a job's start-up per value.  Map settings: 200
+  # transient + 120 sampled periods (the literal profile's transients decay by e^-1.5 per
+  # period or faster); the diagnostic profile's weak damping needs 1000.
+  map-literal-fp:
+    description: >-
+      Literal profile, omega x fp (10^4 values): omega over three decades around every
+      natural frequency (11.2, 89.9, 269, 288), fp from a thirtieth to thirty times the
+      paper's fixed value
+    profile: literal
+    parameter: fp
+    grid: {from: 1.0e-3, to: 1.0, num: 100, spacing: log}
+    omegas: {from: 0.5, to: 600.0, num: 100, spacing: log}
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, b: 0.25, x0: 0.5}
+    settings: {sampled_periods: 120, dense_periods: 120}
+    batch: 100
+    map: true
+  map-literal-kbN:
+    description: Literal profile, omega x kbN, kbN from 1e9 to 1e14 (the paper's range is
+      2.9e10 .. 2.1e12)
+    profile: literal
+    parameter: kbN
+    grid: {from: 1.0e+9, to: 1.0e+14, num: 60, spacing: log}
+    omegas: {from: 0.5, to: 600.0, num: 50, spacing: log}
+    fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {sampled_periods: 120, dense_periods: 120}
+    batch: 60
+    map: true
+  map-literal-kbL:
+    description: >-
+      Literal profile, omega x kbL (the linear foundation stiffness; Table 1 gives 71 984),
+      from 1 to 1e5, with the static loads as printed: condition (1) of REPRODUCTION-NOTES
+      alone
+    profile: literal
+    parameter: kbL
+    grid: {from: 1.0, to: 1.0e+5, num: 60, spacing: log}
+    omegas: {from: 0.5, to: 600.0, num: 50, spacing: log}
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {sampled_periods: 120, dense_periods: 120}
+    batch: 60
+    map: true
+  map-light-beam-fp:
+    description: >-
+      Light-beam profile (A = 0.77 m^2: a light vehicle, condition (3)), omega x fp; its
+      natural frequencies are 112, 269, 271 and 958
+    profile: light-beam
+    parameter: fp
+    grid: {from: 1.0e-3, to: 1.0, num: 60, spacing: log}
+    omegas: {from: 0.5, to: 1200.0, num: 50, spacing: log}
+    fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5}
+    settings: {sampled_periods: 120, dense_periods: 120}
+    batch: 60
+    map: true
+  map-diag-fp:
+    description: Diagnostic profile, omega x fp (natural frequencies 9.8, 38.7, 115, 958)
+    profile: diagnostic
+    parameter: fp
+    grid: {from: 1.0e-3, to: 0.3, num: 50, spacing: log}
+    omegas: {from: 0.5, to: 200.0, num: 40, spacing: log}
+    fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120}
+    batch: 50
+    map: true
+  map-diag-f0:
+    description: >-
+      Diagnostic profile with a static load put back, omega x f0 (F0 / force scale; the
+      literal reading has 0.23): condition (2) of REPRODUCTION-NOTES
+    profile: diagnostic
+    parameter: f0
+    grid: {from: 1.0e-4, to: 1.0, num: 50, spacing: log}
+    omegas: {from: 0.5, to: 200.0, num: 40, spacing: log}
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120}
+    batch: 50
+    map: true
+  cont-kbN:
+    description: The paper's kbN sweep at omega = 1.95, literal profile, by continuation up and down
+    profile: literal
+    parameter: kbN
+    grid: {step: 1.4725e+10, first: 2, last: 140}
+    omegas: [1.95]
+    fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 100}
+    continuation: both
+  cont-diag-kbN:
+    description: Diagnostic profile, the paper's kbN grid at omega = 1.95, by continuation up and down
+    profile: diagnostic
+    parameter: kbN
+    grid: {step: 1.4725e+10, first: 2, last: 140}
+    omegas: [1.95]
+    fixed: {fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 500}
+    continuation: both
+  cont-diag-fp:
+    description: Diagnostic profile, the paper's fp grid at omega = 1.95, by continuation up and down
+    profile: diagnostic
+    parameter: fp
+    grid: {step: 4.2076e-4, first: 12, last: 135}
+    omegas: [1.95]
+    fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 500}
+    continuation: both

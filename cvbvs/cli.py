@@ -1,4 +1,5 @@
-"""Command line: ``cvbvs point`` simulates one parameter point; ``cvbvs profile`` inspects one.
+"""Command line: ``cvbvs point`` simulates one parameter point, ``cvbvs batch`` a sweep job of
+several; ``cvbvs profile`` inspects a profile.
 
 Examples::
 
@@ -108,6 +109,39 @@ def cmd_point(args) -> int:
     return 0
 
 
+def cmd_batch(args) -> int:
+    """A batch of points (a sweep job): one light .npz per point in the output directory."""
+    import json
+    from pathlib import Path
+
+    from .pointfile import write_point_npz
+    from .profile import ProfileError, load_profile
+    from .sweep import sweep
+
+    job = json.loads(args.job)
+    try:
+        profile = load_profile(job["profile"])
+        if job.get("options"):
+            profile = profile.replace(options=job["options"])
+        points = job["points"]
+        results = sweep(profile, [p["overrides"] for p in points],
+                        continuation=job.get("continuation", False), **job.get("settings", {}))
+        out = Path(args.output)
+        out.mkdir(parents=True, exist_ok=True)
+        for point, result in zip(points, results):
+            # the spec a job of its own would have: the provenance of the value
+            spec = {k: v for k, v in job.items() if k not in ("points", "continuation")}
+            spec["overrides"] = point["overrides"]
+            write_point_npz(result, out / f"{point['key']}.npz",
+                            spec=json.dumps(spec, sort_keys=True))
+            if not args.quiet:
+                print(f"{point['key']}: {result.status} ({result.wall_time:.2f} s)")
+    except ProfileError as err:
+        print(f"cvbvs batch: {err}", file=sys.stderr)
+        return 2
+    return 0
+
+
 def cmd_profile(args) -> int:
     from .dimensionless import report
     from .model import assemble, linearise
@@ -175,6 +209,18 @@ def build_parser() -> argparse.ArgumentParser:
                             "a sweep (.npz)")
     point.add_argument("-q", "--quiet", action="store_true", help="no progress bar or summary")
     point.set_defaults(func=cmd_point)
+
+    batch = sub.add_parser(
+        "batch", help="simulate a batch of points (a sweep job) into a directory of .npz",
+        description="Integrate several points in one process, in the given order; with "
+                    '"continuation": true each starts from the previous final state.')
+    batch.add_argument("--job", metavar="JSON", required=True,
+                       help='{"profile": ..., "options": {...}, "settings": {...}, '
+                            '"continuation": false, "points": [{"key": ..., "overrides": '
+                            '{...}}, ...]}')
+    batch.add_argument("-o", "--output", required=True, help="directory for <key>.npz files")
+    batch.add_argument("-q", "--quiet", action="store_true", help="no per-point summary")
+    batch.set_defaults(func=cmd_batch)
 
     prof = sub.add_parser("profile", help="list, show or describe parameter profiles")
     prof.add_argument("action", choices=("list", "show", "fields"))

@@ -165,6 +165,8 @@ STUDY_VARIABLES: dict[str, tuple[str, str]] = {
     "stopped_at_period": ("forcing periods integrated before an unbounded stop (NaN: ran to "
                           "the end)", "1"),
     "kernel_seconds": ("time spent in the integration kernel", "s"),
+    "continued_from": ("value of the swept parameter whose final state this value started "
+                       "from (continuation; NaN: a fresh start)", "1"),
     "omega_tau": ("forcing frequency in tau units", "1"),
     "displacement_min": ("minimum of displacement / L over the dense record", "1"),
     "displacement_max": ("maximum of displacement / L over the dense record", "1"),
@@ -253,6 +255,9 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
                     [np.nan if m["stopped_at_period"] is None else m["stopped_at_period"]
                      for _, m in records])),
                 "kernel_seconds": (parameter, per_value("kernel_seconds")),
+                "continued_from": (parameter, np.array(
+                    [np.nan if m.get("continued_from") is None else m["continued_from"][parameter]
+                     for _, m in records], dtype=float)),
                 "omega_tau": (parameter, per_value("omega_tau")),
                 "displacement_min": ((parameter, "dof"), np.nanmin(q_dense, axis=1)),
                 "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),

@@ -30,6 +30,7 @@ def write_point_npz(result, path: str | os.PathLike, spec: str = "") -> Path:
         "omega_tau": float(result.system.omega_tau),
         "kernel_seconds": float(result.wall_time),
         "spec": spec,
+        "continued_from": result.continued_from,
     }
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:

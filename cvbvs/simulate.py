@@ -103,6 +103,8 @@ class Result:
     overrides: dict = field(default_factory=dict)
     #: log of the tangent vector's growth over each sampled period (settings.lyapunov)
     log_growth: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    #: overrides of the point whose final state this run started from (None: a fresh start)
+    continued_from: dict | None = None
 
     @property
     def lyapunov_per_period(self) -> float:

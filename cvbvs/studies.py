@@ -11,10 +11,25 @@ others fixed::
       fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
       options: {cubic_projection: eq7_printed}         # optional, over the profile's options
       settings: {sampled_periods: 400}                 # optional, over the global settings
+      batch: 50                   # optional: values per job (default 1, a job per value)
+      continuation: both          # optional: up, down or both (see below)
+      map: true                   # optional: also a 2-D regime map over omegas x values
 
-A grid is either ``{step, first, last}`` (integer multiples: exact, and extending it keeps
-the values already computed) or ``{values: [...]}``.  Each point is named by its value, so a
-file written for a value stays valid when the grid around it changes.
+A grid (of values, or of omegas) is ``{step, first, last}`` (integer multiples: exact, and
+extending it keeps the values already computed), ``{values: [...]}`` (strictly increasing),
+or ``{from, to, num, spacing}`` (``spacing`` linear or log; values rounded to 7 significant
+digits so that their file names are stable).  Each point is named by its value, so a file
+written for a value stays valid when the grid around it changes.
+
+**Batches.**  ``batch: k`` runs k consecutive values of one omega in one job (one process),
+which saves the ~0.25 s start-up of a job per value: what makes maps of 10^4 values cheap.
+A changed value reruns its batch.
+
+**Continuation.**  ``continuation: up`` runs the values of each omega in increasing order,
+each starting from the previous value's final state (the first, and any value after an
+unbounded one, from the settings' initial state); ``down`` in decreasing order; ``both``
+makes two studies, ``<name>-up`` and ``<name>-down``, so that jumps and hysteresis show when
+they are overlaid.  A continuation is one chain, so it runs as one batch per omega.
 
 Nothing here knows about Snakemake; the workflow calls :func:`load_studies` and
 :meth:`Study.points`.
@@ -24,7 +39,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Mapping
 
 from .dataset import format_number
@@ -33,7 +48,10 @@ from .profile import ProfileError, load_profile
 from .simulate import SETTING_NAMES, RunSettings
 
 STUDY_KEYS = {"profile", "parameter", "grid", "omegas", "fixed", "options", "settings",
-              "description"}
+              "description", "batch", "continuation", "map"}
+CONTINUATION = ("up", "down", "both")
+#: significant digits of the values of a {from, to, num} grid (their file names must be stable)
+GRID_DIGITS = 7
 
 
 @dataclass(frozen=True)
@@ -48,6 +66,8 @@ class Point:
     settings: dict = field(hash=False)
     profile: str = ""
     options: dict = field(default_factory=dict, hash=False)  #: over the profile's options
+    batch: str = ""  #: the batch job this point runs in ("" : a job of its own)
+    continues: bool = False  #: starts from the final state of the point before it in its batch
 
     @property
     def omega_key(self) -> str:
@@ -76,22 +96,83 @@ class Study:
     settings: Mapping[str, Any]
     description: str = ""
     options: Mapping[str, str] = field(default_factory=dict)
+    batch: int = 1  #: values per job
+    continuation: str | None = None  #: "up" or "down": each value starts where the last ended
+    map: bool = False  #: a 2-D regime map over omegas x values is drawn
+
+    @property
+    def batched(self) -> bool:
+        return self.batch > 1 or self.continuation is not None
+
+    def run_order(self) -> tuple:
+        """The values in the order they run (a downward continuation runs them reversed)."""
+        return self.values[::-1] if self.continuation == "down" else self.values
 
     def points(self, omega: float | None = None) -> list[Point]:
         omegas = self.omegas if omega is None else (omega,)
+        size = len(self.values) if self.continuation else self.batch
         return [
             Point(study=self.name, omega=w, value=v, key=format_number(v),
                   overrides={**self.fixed, "omega": w, self.parameter: v},
                   settings=dict(self.settings), profile=self.profile,
-                  options=dict(self.options))
-            for w in omegas for v in self.values
+                  options=dict(self.options),
+                  batch=f"b{i // size:04d}" if self.batched else "",
+                  continues=self.continuation is not None)
+            for w in omegas for i, v in enumerate(self.run_order())
         ]
+
+    def batches(self, omega: float) -> dict[str, list[Point]]:
+        """Batch key -> its points, in run order (empty unless the study is batched)."""
+        out: dict[str, list[Point]] = {}
+        for p in self.points(omega):
+            if p.batch:
+                out.setdefault(p.batch, []).append(p)
+        return out
 
     def to_dict(self) -> dict[str, Any]:
         return {"name": self.name, "profile": self.profile, "parameter": self.parameter,
                 "values": list(self.values), "omegas": list(self.omegas),
                 "fixed": dict(self.fixed), "options": dict(self.options),
-                "settings": dict(self.settings), "description": self.description}
+                "settings": dict(self.settings), "description": self.description,
+                "batch": self.batch, "continuation": self.continuation, "map": self.map}
+
+
+def batch_job_spec(points: list[Point]) -> str:
+    """Everything that determines a batch's results, as canonical JSON (see
+    :meth:`Point.job_spec`): its points in run order, and whether they continue."""
+    first = points[0]
+    spec = {"profile": first.profile, "settings": first.settings,
+            "continuation": first.continues,
+            "points": [{"key": p.key, "overrides": p.overrides} for p in points]}
+    if first.options:
+        spec["options"] = first.options
+    return json.dumps(spec, sort_keys=True)
+
+
+def _spaced_values(path: str, grid: Mapping[str, Any]) -> tuple:
+    """``{from, to, num, spacing}``: num values from..to, evenly or geometrically spaced."""
+    allowed = {"from", "to", "num", "spacing"}
+    missing, extra = {"from", "to", "num"} - set(grid), set(grid) - allowed
+    if missing or extra:
+        raise ProfileError(f"{path}: needs from, to, num and optionally spacing (missing "
+                           f"{sorted(missing)}, unknown {sorted(extra)})")
+    lo, hi, num = grid["from"], grid["to"], grid["num"]
+    spacing = grid.get("spacing", "linear")
+    for name, v in (("from", lo), ("to", hi)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ProfileError(f"{path}.{name}: expected a finite number, got {v!r}")
+    if isinstance(num, bool) or not isinstance(num, int) or num < 2:
+        raise ProfileError(f"{path}.num: expected an integer >= 2, got {num!r}")
+    if not hi > lo:
+        raise ProfileError(f"{path}.to: must be > from ({lo}), got {hi!r}")
+    if spacing not in ("linear", "log"):
+        raise ProfileError(f"{path}.spacing: must be one of ['linear', 'log'], got {spacing!r}")
+    if spacing == "log" and not lo > 0:
+        raise ProfileError(f"{path}.from: log spacing needs from > 0, got {lo!r}")
+    t = [k / (num - 1) for k in range(num)]
+    raw = ([lo * (hi / lo) ** u for u in t] if spacing == "log"
+           else [lo + (hi - lo) * u for u in t])
+    return tuple(float(f"{v:.{GRID_DIGITS}g}") for v in raw)
 
 
 def _grid_values(path: str, grid: Any, parameter: str) -> tuple:
@@ -107,6 +188,8 @@ def _grid_values(path: str, grid: Any, parameter: str) -> tuple:
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise ProfileError(f"{path}.values[{i}]: expected a finite number, got {v!r}")
         out = tuple(values)
+    elif {"from", "to", "num"} & set(grid):
+        out = _spaced_values(path, grid)
     else:
         missing = {"step", "first", "last"} - set(grid)
         extra = set(grid) - {"step", "first", "last"}
@@ -160,6 +243,8 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
             raise ProfileError(f"{here}.{str(err).removeprefix('profile.')}") from None
     values = _grid_values(f"{here}.grid", spec["grid"], parameter)
     omegas = spec["omegas"]
+    if isinstance(omegas, Mapping):  # a grid of omegas: a map's rows
+        omegas = list(_grid_values(f"{here}.omegas", omegas, "omega"))
     if not isinstance(omegas, list) or not omegas:
         raise ProfileError(f"{here}.omegas: expected a non-empty list of numbers")
     for i, w in enumerate(omegas):
@@ -188,9 +273,30 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
             except ProfileError as err:
                 where = "fixed" if str(err).split(":")[0] in fixed else "grid"
                 raise ProfileError(f"{here}.{where}: {err}") from None
+    batch = spec.get("batch", 1)
+    if isinstance(batch, bool) or not isinstance(batch, int) or batch < 1:
+        raise ProfileError(f"{here}.batch: expected an integer >= 1 (values per job), "
+                           f"got {batch!r}")
+    continuation = spec.get("continuation")
+    if continuation is not None:
+        if continuation not in CONTINUATION:
+            raise ProfileError(f"{here}.continuation: must be one of {list(CONTINUATION)}, "
+                               f"got {continuation!r}")
+        if parameter == "n_modes":
+            raise ProfileError(f"{here}.continuation: n_modes changes the state's size, so a "
+                               f"value cannot start from the last one's state")
+    if not isinstance(spec.get("map", False), bool):
+        raise ProfileError(f"{here}.map: must be true or false, got {spec['map']!r}")
     return Study(name=name, profile=str(spec["profile"]), parameter=parameter, values=values,
                  omegas=tuple(omegas), fixed=fixed, settings=settings,
-                 description=str(spec.get("description", "")), options=options)
+                 description=str(spec.get("description", "")), options=options,
+                 batch=batch, continuation=continuation, map=bool(spec.get("map", False)))
+
+
+def continuation_pair(study: Study) -> tuple[Study, Study]:
+    """``continuation: both`` -> the upward and the downward study."""
+    return tuple(replace(study, name=f"{study.name}-{d}", continuation=d)
+                 for d in ("up", "down"))
 
 
 def load_studies(config: Mapping[str, Any]) -> dict[str, Study]:
@@ -199,4 +305,12 @@ def load_studies(config: Mapping[str, Any]) -> dict[str, Study]:
     studies = config.get("studies")
     if not isinstance(studies, Mapping) or not studies:
         raise ProfileError("studies: expected a non-empty mapping of study name -> study")
-    return {name: load_study(name, spec, global_settings) for name, spec in studies.items()}
+    out: dict[str, Study] = {}
+    for name, spec in studies.items():
+        study = load_study(name, spec, global_settings)
+        for s in continuation_pair(study) if study.continuation == "both" else (study,):
+            if s.name in out or s.name in studies and s is not study:
+                raise ProfileError(f"studies.{name}.continuation: makes a study {s.name!r}, "
+                                   f"which is configured too: rename one")
+            out[s.name] = s
+    return out

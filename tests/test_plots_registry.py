@@ -31,7 +31,8 @@ def root(tmp_path_factory):
 def test_every_kind_is_callable():
     assert set(FIGURES) == {"bifurcation", "bifurcation_omegas", "spectrum_3d",
                             "spectrum_3d_omegas", "spectrum_map", "spectrum_map_omegas",
-                            "four_panel", "convergence", "envelope"}
+                            "four_panel", "convergence", "envelope", "regime_map",
+                            "continuation"}
     assert all(callable(f) and arity in ("one", "many") for f, arity in FIGURES.values())
 
 

@@ -15,9 +15,11 @@ from typing import Any, Callable, Sequence
 
 from . import style as st
 from .bifurcation import bifurcation, bifurcation_omegas
+from .continuation import continuation
 from .convergence import convergence
 from .envelope import envelope
 from .panels import four_panel
+from .regime_map import regime_map_figure
 from .spectra import spectrum_3d, spectrum_3d_omegas, spectrum_map, spectrum_map_omegas
 
 FIGURES: dict[str, tuple[Callable, str]] = {
@@ -30,6 +32,8 @@ FIGURES: dict[str, tuple[Callable, str]] = {
     "four_panel": (four_panel, "one"),
     "convergence": (convergence, "one"),
     "envelope": (envelope, "one"),
+    "regime_map": (regime_map_figure, "one"),  # input: a map of cvbvs.analysis.regime_map
+    "continuation": (continuation, "many"),   # inputs: the -up and -down datasets
 }
 
 

@@ -30,6 +30,7 @@ rule book:
         analysed=all_analysed(),
         tables=all_tables(),
         figures=all_figures(),
+        maps=all_maps(),
         parameters="results/book/parameters.json",
         config=str(BOOK_DIR / "_config.yml"),
         sources=BOOK_SOURCES,

@@ -10,7 +10,7 @@ from cvbvs import aot
 from cvbvs.dataset import format_number
 from cvbvs.plots.registry import PAPER_FIGURES
 from cvbvs.profile import ProfileError
-from cvbvs.studies import load_studies
+from cvbvs.studies import batch_job_spec, load_studies
 
 validate(config, workflow.source_path("../schemas/config.schema.yaml"))
 try:
@@ -29,7 +29,7 @@ PACKAGE = Path(workflow.basedir) / "cvbvs"
 CORE_SOURCES = sorted(
     str(PACKAGE / f)
     for f in ("profile.py", "dimensionless.py", "galerkin.py", "model.py", "kernels.py",
-              "integrate.py", "simulate.py", "aot.py", "cli.py", "pointfile.py")
+              "integrate.py", "simulate.py", "sweep.py", "aot.py", "cli.py", "pointfile.py")
 ) + sorted(str(p) for p in (PACKAGE / "profiles").glob("*.yaml"))
 LAYOUT_SOURCES = [str(PACKAGE / "dataset.py"), str(PACKAGE / "pointfile.py")]
 # One file standing for all of CORE_SOURCES (their content hashes), so that each of ~2 000
@@ -53,7 +53,14 @@ def profile_file(item):
     return str(builtin) if builtin.is_file() else item.profile
 
 
+def batch_dir(study, omega_key, batch):
+    return f"results/batches/{study}/omega{omega_key}/{batch}"
+
+
 def sim_file(point):
+    """A point's .npz: a job's output of its own, or a file inside its batch's directory."""
+    if point.batch:
+        return f"{batch_dir(point.study, point.omega_key, point.batch)}/{point.key}.npz"
     return f"results/sims/{point.study}/omega{point.omega_key}/{point.key}.npz"
 
 
@@ -61,9 +68,33 @@ def dataset_file(study, omega_key):
     return f"results/datasets/{study}/omega{omega_key}.nc"
 
 
+def omega_points(wildcards):
+    return [p for p in STUDIES[wildcards.study].points() if p.omega_key == wildcards.omega]
+
+
 def study_sims(wildcards):
-    points = STUDIES[wildcards.study].points()
-    return [sim_file(p) for p in points if p.omega_key == wildcards.omega]
+    """What the gathering of one study and omega waits for: its per-value files, or the
+    directories of its batches."""
+    points = omega_points(wildcards)
+    if points and points[0].batch:
+        return sorted({batch_dir(p.study, p.omega_key, p.batch) for p in points})
+    return [sim_file(p) for p in points]
+
+
+def study_point_files(wildcards):
+    return [sim_file(p) for p in omega_points(wildcards)]
+
+
+# Every batch, keyed the way its directory is named.
+BATCHES = {
+    (name, format_number(w), key): points
+    for name, study in STUDIES.items() if study.batched
+    for w in study.omegas for key, points in study.batches(w).items()
+}
+
+
+def batch_of(wildcards):
+    return BATCHES[(wildcards.study, wildcards.omega, wildcards.batch)]
 
 
 def all_datasets():
@@ -116,8 +147,25 @@ FIGURE_NAMES = sorted(
 )
 
 
+# Studies drawn as 2-D regime maps, and continuation pairs (name -> its -up and -down).
+MAP_STUDIES = sorted(name for name, s in STUDIES.items() if s.map)
+CONTINUATIONS = sorted({name.removesuffix("-up") for name, s in STUDIES.items()
+                        if s.continuation == "up" and f"{name.removesuffix('-up')}-down"
+                        in STUDIES})
+
+
+def continuation_inputs(name):
+    return study_analysed(f"{name}-up") + study_analysed(f"{name}-down")
+
+
 def all_figures():
-    return [f"results/figures/{name}.png" for name in FIGURE_NAMES]
+    return ([f"results/figures/{name}.png" for name in FIGURE_NAMES]
+            + [f"results/figures/maps/{name}.png" for name in MAP_STUDIES]
+            + [f"results/figures/continuation/{name}.png" for name in CONTINUATIONS])
+
+
+def all_maps():
+    return [f"results/maps/{name}.nc" for name in MAP_STUDIES]
 
 
 # --- the book ------------------------------------------------------------------------------

@@ -10,6 +10,7 @@ rule gather_study:
     output:
         "results/datasets/{study}/omega{omega}.nc",
     params:
+        files=study_point_files,
         study=lambda w: json.dumps(STUDIES[w.study].to_dict()),
         parameter=lambda w: STUDIES[w.study].parameter,
     log:

@@ -39,6 +39,30 @@ rule core_fingerprint:
         "(sha256sum {input} | sed 's| .*/cvbvs/| cvbvs/|') > {output} 2> {log}"
 
 
+rule simulate_batch:
+    """Several points in one process (a study's ``batch``, or a continuation chain): one
+    .npz per point in the batch's directory."""
+    conda:
+        ENV
+    input:
+        core=CORE_FINGERPRINT,
+        kernel=KERNEL,
+        profile=lambda w: profile_file(batch_of(w)[0]),
+    output:
+        directory("results/batches/{study}/omega{omega}/{batch}"),
+    params:
+        job=lambda w: batch_job_spec(batch_of(w)),
+    log:
+        "logs/batches/{study}/omega{omega}/{batch}.log",
+    wildcard_constraints:
+        study="[^/]+",
+        omega="[^/]+",
+        batch="b[0-9]+",
+    shell:
+        "CVBVS_AOT_DIR=$(dirname {input.kernel}) python -m cvbvs batch --job {params.job:q} "
+        "-q -o {output} 2> {log}"
+
+
 rule simulate_value:
     """One point: writes Poincare samples, the dense record and the status to a light .npz."""
     conda:

@@ -20,6 +20,28 @@ properties:
     minProperties: 1
     additionalProperties: {$ref: "#/$defs/study"}
 $defs:
+  grid:
+    oneOf:
+      - type: object
+        additionalProperties: false
+        required: [values]
+        properties:
+          values: {type: array, minItems: 1, items: {type: number}}
+      - type: object
+        additionalProperties: false
+        required: [step, first, last]
+        properties:
+          step: {type: number, exclusiveMinimum: 0}
+          first: {type: integer}
+          last: {type: integer}
+      - type: object
+        additionalProperties: false
+        required: [from, to, num]
+        properties:
+          from: {type: number}
+          to: {type: number}
+          num: {type: integer, minimum: 2}
+          spacing: {type: string, enum: [linear, log]}
   settings:
     type: object
     additionalProperties: false
@@ -42,21 +64,14 @@ $defs:
       description: {type: string}
       profile: {type: string, description: built-in profile name or YAML path}
       parameter: {type: string, enum: [kbN, kbL, mu, fp, f0, b, x0, dx, n_modes]}
-      grid:
+      grid: {$ref: "#/$defs/grid"}
+      omegas:
         oneOf:
-          - type: object
-            additionalProperties: false
-            required: [values]
-            properties:
-              values: {type: array, minItems: 1, items: {type: number}}
-          - type: object
-            additionalProperties: false
-            required: [step, first, last]
-            properties:
-              step: {type: number, exclusiveMinimum: 0}
-              first: {type: integer}
-              last: {type: integer}
-      omegas: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+          - {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+          - {$ref: "#/$defs/grid"}
+      batch: {type: integer, minimum: 1, description: values per job}
+      continuation: {type: string, enum: [up, down, both]}
+      map: {type: boolean, description: draw a regime map over omegas x values}
       fixed:
         type: object
         additionalProperties: false

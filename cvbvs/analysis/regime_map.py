@@ -1,0 +1,68 @@
+"""A 2-D regime map: the analysed datasets of one study at many omegas stacked into one
+Dataset over (omega, parameter), holding per cell the motion type, its period, the largest
+Lyapunov exponent and the integration status -- what a regime map is coloured by.
+
+The per-omega datasets carry the full records; the map keeps only the per-value summaries, so
+a map of 10^4 values is a few hundred kB.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+
+import numpy as np
+
+#: per-value variables of an analysed study dataset that the map keeps
+MAP_VARIABLES = ("motion", "motion_period", "lyapunov_per_period", "lyapunov_converged",
+                 "status", "spectrum_continuous_fraction")
+
+
+def regime_map(datasets) -> "xarray.Dataset":
+    """Stack analysed study datasets (one per omega, same parameter values) along omega."""
+    import xarray as xr
+
+    if not datasets:
+        raise ValueError("regime_map needs at least one analysed dataset")
+    parameter = datasets[0].attrs["parameter"]
+    ordered = sorted(datasets, key=lambda d: float(d.attrs["omega"]))
+    omegas = [float(d.attrs["omega"]) for d in ordered]
+    ref = ordered[0][parameter].values
+    for d in ordered[1:]:
+        if not np.array_equal(d[parameter].values, ref):
+            raise ValueError(f"omega {d.attrs['omega']}: its {parameter} values differ from "
+                             f"those at omega {omegas[0]}; a map needs one grid")
+    keep = [v for v in MAP_VARIABLES if v in ordered[0].variables]
+    data = {v: (("omega", parameter), np.stack([d[v].values for d in ordered])) for v in keep}
+    amp = np.stack([(d["displacement_max"] - d["displacement_min"]).values for d in ordered])
+    data["amplitude"] = (("omega", parameter, "dof"), amp)
+    out = xr.Dataset(data, coords={"omega": ("omega", omegas),
+                                   parameter: (parameter, ref),
+                                   "dof": ("dof", ordered[0]["dof"].values)})
+    for v in keep:
+        out[v].attrs.update(ordered[0][v].attrs)
+    out["amplitude"].attrs.update(long_name="peak-to-peak displacement / L over the dense "
+                                            "record", units="1")
+    out["omega"].attrs.update(long_name="excitation frequency omega (the profile's "
+                                        "omega_unit)", units="1")
+    out[parameter].attrs.update(ordered[0][parameter].attrs)
+    first = ordered[0].attrs
+    out.attrs.update({
+        "title": f"cvbvs regime map: omega x {parameter}",
+        "Conventions": "CF-1.8",
+        "parameter": parameter,
+        "study": first.get("study", ""),
+        "profile": first.get("profile", ""),
+        "settings": first.get("settings", ""),
+        "motion_counts": json.dumps(motion_counts(out)),
+        **{k: first[k] for k in ("versions", "git_commit") if k in first},
+    })
+    return out
+
+
+def motion_counts(ds) -> dict[str, int]:
+    """How many cells of each motion type (by the ``motion`` flag meanings)."""
+    codes = np.asarray(ds["motion"].values).ravel()
+    meanings = dict(zip(np.atleast_1d(ds["motion"].attrs["flag_values"]).astype(int).tolist(),
+                        str(ds["motion"].attrs["flag_meanings"]).split()))
+    return dict(Counter(meanings.get(int(c), "undecided") for c in codes).most_common())
