@@ -34,6 +34,9 @@ def regime_map(datasets) -> "xarray.Dataset":
                              f"those at omega {omegas[0]}; a map needs one grid")
     keep = [v for v in MAP_VARIABLES if v in ordered[0].variables]
     data = {v: (("omega", parameter), np.stack([d[v].values for d in ordered])) for v in keep}
+    if "lyapunov_per_period" not in data:  # run without settings.lyapunov: no estimate
+        data["lyapunov_per_period"] = (("omega", parameter), np.full((len(ordered), ref.size),
+                                                                     np.nan))
     amp = np.stack([(d["displacement_max"] - d["displacement_min"]).values for d in ordered])
     data["amplitude"] = (("omega", parameter, "dof"), amp)
     out = xr.Dataset(data, coords={"omega": ("omega", omegas),

@@ -81,6 +81,13 @@ def study_sims(wildcards):
     return [sim_file(p) for p in points]
 
 
+def dataset_study(wildcards):
+    """The study as one omega's dataset records it: with that omega only, so that adding a
+    row to a map does not re-gather the others."""
+    return json.dumps({**STUDIES[wildcards.study].to_dict(),
+                       "omegas": [omega_points(wildcards)[0].omega]})
+
+
 def study_point_files(wildcards):
     return [sim_file(p) for p in omega_points(wildcards)]
 

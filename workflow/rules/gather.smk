@@ -11,7 +11,7 @@ rule gather_study:
         "results/datasets/{study}/omega{omega}.nc",
     params:
         files=study_point_files,
-        study=lambda w: json.dumps(STUDIES[w.study].to_dict()),
+        study=lambda w: dataset_study(w),
         parameter=lambda w: STUDIES[w.study].parameter,
     log:
         "logs/gather/{study}/omega{omega}.log",

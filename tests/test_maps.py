@@ -1,0 +1,84 @@
+"""Regime maps (cvbvs.analysis.regime_map, cvbvs.plots.regime_map) and continuation
+diagrams, on synthetic study datasets whose motion types are known."""
+
+import json
+
+import numpy as np
+import pytest
+
+from test_plots_data import draw, synthetic_study
+
+from cvbvs.analysis.regime_map import motion_counts, regime_map
+from cvbvs.analysis.study import analyse_study
+from cvbvs.plots.registry import make_figure
+from cvbvs.plots.regime_map import cell_edges
+
+
+def analysed(omega, motion, study_name="m", continuation=None):
+    """A study whose value i is period-1 or period-2 (a subharmonic of amplitude B)."""
+    n = len(motion)
+    a = np.full((n, 4), 1e-3)
+    b = np.array([[3e-4 if m == "period_2" else 0.0] * 4 for m in motion])
+    ds = synthetic_study("fp", values=np.linspace(0.01, 0.05, n), amplitudes=(a, b),
+                         study_name=study_name)
+    ds["lyapunov_per_period"] = ("fp", np.where(b[:, 0] > 0, -0.2, -0.9) + 0.01 * omega)
+    ds.attrs["omega"] = omega  # the synthetic signals stay those of OMEGA: only labels matter
+    if continuation:
+        info = json.loads(ds.attrs["study"])
+        ds.attrs["study"] = json.dumps({**info, "continuation": continuation})
+    return ds.merge(analyse_study(ds), combine_attrs="override")
+
+
+ROWS = {1.0: ["period_1"] * 6, 2.0: ["period_1"] * 3 + ["period_2"] * 3,
+        4.0: ["period_2"] * 6}
+
+
+@pytest.fixture(scope="module")
+def rows():
+    return [analysed(w, m) for w, m in ROWS.items()]
+
+
+def test_map_stacks_rows_by_omega_and_keeps_the_labels(rows):
+    m = regime_map(rows[::-1])  # any order in, sorted by omega out
+    assert m.sizes == {"omega": 3, "fp": 6, "dof": 4}
+    assert m["omega"].values.tolist() == [1.0, 2.0, 4.0]
+    for i, row in enumerate(rows):
+        np.testing.assert_array_equal(m["motion"].values[i], row["motion"].values)
+        np.testing.assert_array_equal(m["lyapunov_per_period"].values[i],
+                                      row["lyapunov_per_period"].values)
+    assert json.loads(m.attrs["motion_counts"]) == motion_counts(m) == {"period_1": 9,
+                                                                          "period_2": 9}
+
+
+def test_map_refuses_rows_on_different_grids(rows):
+    other = analysed(8.0, ["period_1"] * 5)
+    with pytest.raises(ValueError, match="a map needs one grid"):
+        regime_map(rows + [other])
+
+
+def test_cell_edges_are_midpoints_linear_or_geometric():
+    np.testing.assert_allclose(cell_edges(np.array([1.0, 2.0, 3.0])), [0.5, 1.5, 2.5, 3.5])
+    np.testing.assert_allclose(cell_edges(np.array([1.0, 10.0, 100.0])),
+                               [10 ** -0.5, 10 ** 0.5, 10 ** 1.5, 10 ** 2.5])
+
+
+def test_map_figure_colours_every_cell_by_its_motion(rows):
+    fig = make_figure("regime_map", regime_map(rows))
+    draw(fig)
+    motion_ax, lyap_ax = fig.axes[:2]
+    mesh = motion_ax.collections[0]
+    assert mesh.get_array().shape == (3, 6)
+    legend = [t.get_text() for t in motion_ax.get_legend().get_texts()]
+    assert legend == ["P1", "P2"]
+    assert lyap_ax.get_yscale() == "log"  # omegas 1, 2, 4: a geometric grid
+
+
+def test_continuation_figure_overlays_both_directions():
+    up = analysed(1.95, ["period_1"] * 3 + ["period_2"] * 3, "c-up", "up")
+    down = analysed(1.95, ["period_1"] * 4 + ["period_2"] * 2, "c-down", "down")
+    fig = make_figure("continuation", [down, up])
+    draw(fig)
+    gids = {c.get_gid() for ax in fig.axes for c in ax.collections}
+    assert {"sweep:up", "sweep:down"} <= gids
+    with pytest.raises(ValueError, match="is not a continuation"):
+        make_figure("continuation", [analysed(1.95, ["period_1"] * 6)])

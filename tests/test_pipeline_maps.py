@@ -1,0 +1,112 @@
+"""End to end: batched map studies, continuation pairs and the SLURM profile, on a tiny
+config of their own (a temporary copy of the project, as in test_pipeline.py)."""
+
+import math
+import re
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from tiny_project import copy_project, run_snakemake
+
+SETTINGS = {"transient_periods": 20, "sampled_periods": 24, "steps_per_period": 128,
+            "dense_per_period": 16, "dense_periods": 12, "lyapunov": True}
+MAP = {"profile": "diagnostic", "parameter": "fp",
+       "grid": {"from": 1.0e-2, "to": 4.0e-2, "num": 4},
+       "omegas": {"from": 1.0, "to": 4.0, "num": 3, "spacing": "log"}, "batch": 4, "map": True}
+CONFIG = {
+    "kernel": "aot", "settings": SETTINGS,
+    "studies": {
+        "map": MAP,
+        "unbatched": {**MAP, "batch": 1, "map": False},  # the same points, a job per value
+        "cont": {"profile": "diagnostic", "parameter": "kbN",
+                 "grid": {"values": [9.0e11, 1.0e12, 1.1e12]}, "omegas": [1.95],
+                 "continuation": "both"},
+    },
+}
+
+
+def write_config(work, config):
+    (work / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+
+
+def dry_run_counts(work, *args):
+    proc = run_snakemake(work, "-n", *args)
+    return {rule: int(n) for rule, n in re.findall(r"^(\w+)\s+(\d+)\s*$",
+                                                    proc.stdout + proc.stderr, flags=re.M)
+            if rule != "total"}, proc.stdout + proc.stderr
+
+
+@pytest.fixture(scope="module")
+def project(tmp_path_factory):
+    work = copy_project(tmp_path_factory.mktemp("maps"))
+    write_config(work, CONFIG)
+    run_snakemake(work, "-j2", "-q", "rules")
+    return work
+
+
+@pytest.mark.pipeline
+def test_a_map_runs_one_batch_per_omega_and_stacks_its_rows(project):
+    assert len(list((project / "results" / "batches" / "map").glob("omega*/b*"))) == 3
+    with xr.open_dataset(project / "results" / "maps" / "map.nc") as m:
+        assert m.sizes["omega"] == 3 and m.sizes["fp"] == 4
+        assert m["omega"].values.tolist() == [1.0, 2.0, 4.0]
+        assert m["motion"].attrs["flag_meanings"]
+    assert (project / "results" / "figures" / "maps" / "map.png").stat().st_size > 10_000
+
+
+@pytest.mark.pipeline
+def test_batched_datasets_equal_per_value_datasets(project):
+    for omega in ("1", "2", "4"):
+        with xr.open_dataset(project / f"results/datasets/map/omega{omega}.nc") as a, \
+                xr.open_dataset(project / f"results/datasets/unbatched/omega{omega}.nc") as b:
+            for name in a.data_vars:
+                if name == "kernel_seconds":  # wall time: the one thing that may differ
+                    continue
+                np.testing.assert_array_equal(a[name].values, b[name].values, err_msg=name)
+
+
+@pytest.mark.pipeline
+def test_continuation_pair_runs_up_and_down_and_is_drawn(project):
+    with xr.open_dataset(project / "results/datasets/cont-up/omega1.95.nc") as up, \
+            xr.open_dataset(project / "results/datasets/cont-down/omega1.95.nc") as down:
+        assert up["kbN"].values.tolist() == down["kbN"].values.tolist() == [9e11, 1e12, 1.1e12]
+        # up: value i continued from value i-1; down: from value i+1; the first is fresh
+        np.testing.assert_array_equal(up["continued_from"].values, [np.nan, 9e11, 1e12])
+        np.testing.assert_array_equal(down["continued_from"].values, [1e12, 1.1e12, np.nan])
+        assert not np.array_equal(up["poincare_displacement"].values[1],
+                                  down["poincare_displacement"].values[1])
+    assert (project / "results/figures/continuation/cont.png").is_file()
+
+
+@pytest.mark.pipeline
+def test_a_new_omega_row_runs_only_its_batch(project):
+    config = yaml.safe_load((project / "config" / "config.yaml").read_text())
+    config["studies"]["map"]["omegas"] = {"values": [1.0, 2.0, 3.0, 4.0]}
+    write_config(project, config)
+    try:
+        counts, _ = dry_run_counts(project, "-q", "rules")
+        assert counts == {"simulate_batch": 1, "gather_study": 1, "analyse_study": 1,
+                          "regime_map": 1, "regime_map_figure": 1, "all": 1}
+    finally:
+        write_config(project, CONFIG)
+
+
+@pytest.mark.pipeline
+def test_slurm_profile_groups_jobs_in_a_dry_run(tmp_path):
+    """The SLURM profile (profiles/slurm) on a config of many per-value jobs: a dry run
+    plans one SLURM job per 50 of them (group "values") and per 8 batches."""
+    work = copy_project(tmp_path)
+    config = {"kernel": "aot", "settings": SETTINGS, "studies": {
+        "many": {"profile": "literal", "parameter": "kbN",
+                 "grid": {"step": 1.4725e10, "first": 2, "last": 121}, "omegas": [1.95]},
+        "rows": {**MAP, "omegas": {"from": 1.0, "to": 4.0, "num": 10}}}}
+    write_config(work, config)
+    counts, text = dry_run_counts(work, "--profile", str(work / "profiles" / "slurm"))
+    assert counts["simulate_value"] == 120 and counts["simulate_batch"] == 10
+    groups = re.findall(r"Group job (\w+)", text)
+    assert groups.count("values") == math.ceil(120 / 50)
+    assert groups.count("batches") == math.ceil(10 / 8)
+    assert not (work / "results").exists()
