@@ -16,6 +16,10 @@ parts:
       - file: studies/mu
       - file: studies/fp
       - file: studies/dx
+  - caption: Beyond the paper
+    numbered: true
+    chapters:
+      - file: dynamics
   - caption: Comparison with the paper
     numbered: true
     chapters:

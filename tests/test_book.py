@@ -222,7 +222,9 @@ def fake_analysed(study: dict, omega: float, rng) -> "xarray.Dataset":
          "status": ((p,), np.zeros(n, dtype=np.int8)),
          "displacement_max": ((p, "dof"), amp), "displacement_min": ((p, "dof"), -amp),
          "yb_midspan": ((p, "time"), series), "yb_vehicle": ((p, "time"), series),
-         "yb_exciter": ((p, "time"), series)},
+         "yb_exciter": ((p, "time"), series),
+         "poincare_displacement": ((p, "period", "dof"),
+                                   rng.normal(size=(n, 8, len(dofs))) * 1e-6)},
         coords={p: x, "dof": dofs},
         attrs={"omega": float(omega), "parameter": p, "git_commit": "synthetic",
                "study": json.dumps(study)})
@@ -254,6 +256,15 @@ def full_book(tmp_path_factory) -> Path:
             path.parent.mkdir(parents=True, exist_ok=True)
             ds.to_netcdf(path)
             analysed[(name, float(w))] = ds
+    from cvbvs.analysis.regime_map import regime_map
+
+    for name, s in studies.items():
+        if s["map"]:
+            rows = [ds.assign(kernel_seconds=(s["parameter"], np.full(len(s["values"]), 0.1)))
+                    for (n, _), ds in analysed.items() if n == name]
+            path = results / "maps" / f"{name}.nc"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            regime_map(rows).to_netcdf(path)
     for n, study in {2: "kbN", 3: "mu", 4: "fp", 5: "dx"}.items():
         if study in studies:
             write_table([ds for (s, _), ds in analysed.items() if s == study], n,
@@ -270,8 +281,12 @@ def full_book(tmp_path_factory) -> Path:
 def test_full_config_book(full_book):
     src, html = full_book / "book" / "src", full_book / "book" / "_build" / "html"
     pages = check_site(src, html)
-    for name in ("convergence", "studies/kbN", "studies/mu", "studies/fp", "studies/dx"):
+    for name in ("convergence", "studies/kbN", "studies/mu", "studies/fp", "studies/dx",
+                 "dynamics"):
         assert name in pages
+    dynamics = (html / "dynamics.html").read_text(encoding="utf-8")
+    for name in ("map-literal-fp", "map-diag-f0", "cont-diag-kbN"):
+        assert name in dynamics
     kbn = (html / "studies" / "kbN.html").read_text(encoding="utf-8")
     assert "Profile variants" in kbn and "kbN-light-beam" in kbn  # variants are compared
     claims = (html / "claims.html").read_text(encoding="utf-8")

@@ -15,7 +15,7 @@ import numpy as np
 
 #: per-value variables of an analysed study dataset that the map keeps
 MAP_VARIABLES = ("motion", "motion_period", "lyapunov_per_period", "lyapunov_converged",
-                 "status", "spectrum_continuous_fraction")
+                 "status", "spectrum_continuous_fraction", "kernel_seconds")
 
 
 def regime_map(datasets) -> "xarray.Dataset":

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import yaml
 
+from . import dynamics as dyn
 from . import fragments as fr
 
 GENERATED = "_generated"
@@ -79,7 +80,31 @@ def fragments_of(data: fr.BookData) -> dict[str, str]:
     for key in data.chapters():
         if key != "convergence":
             out[f"studies/{key}.md"] = fr.study_chapter_md(data, key)
+    out.update(dynamics_fragments(data))
     return out
+
+
+def dynamics_fragments(data: fr.BookData) -> dict[str, str]:
+    """The chapter "Where the dynamics live": maps, continuations, the verdict."""
+    summaries, maps = [], []
+    for name, path in data.maps.items():
+        summary = dyn.map_summary(dyn.load_map(path))
+        summary["name"] = name
+        summaries.append(summary)
+        drawn = (data.results / "figures" / "maps" / f"{name}.png").is_file()
+        maps.append(dyn.map_md(summary, name if drawn else None))
+    conts = []
+    for name in sorted({n.removesuffix("-up") for n in data.continuations if n.endswith("-up")}):
+        up, down = data.continuations.get(f"{name}-up", {}), data.continuations.get(
+            f"{name}-down", {})
+        drawn = (data.results / "figures" / "continuation" / f"{name}.png").is_file()
+        for i, w in enumerate(sorted(set(up) & set(down))):
+            conts.append(dyn.continuation_md(name, up[w], down[w], drawn and i == 0))
+    return {
+        "dynamics_maps.md": "\n".join(maps) or "No regime map was configured.\n",
+        "dynamics_continuation.md": "\n".join(conts) or "No continuation was configured.\n",
+        "dynamics_verdict.md": dyn.verdict_md(summaries),
+    }
 
 
 def _filter_toc(toc: dict, keep) -> dict:
@@ -167,6 +192,10 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
     (out / "figures").mkdir(parents=True, exist_ok=True)
     for name in data.figures:
         shutil.copy2(results / "figures" / f"{name}.png", out / "figures" / f"{name}.png")
+    for kind in ("maps", "continuation"):  # the figures of "Where the dynamics live"
+        for png in sorted((results / "figures" / kind).glob("*.png")):
+            (out / "figures" / kind).mkdir(parents=True, exist_ok=True)
+            shutil.copy2(png, out / "figures" / kind / png.name)
     # fragments
     for rel, text in fragments_of(data).items():
         _write(out / GENERATED / rel, text)
@@ -185,6 +214,8 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
 
     def keep(file: str) -> bool:
         stem = str(file)
+        if stem == "dynamics":
+            return bool(data.maps or data.continuations)
         if stem.startswith("studies/"):
             return stem.split("/", 1)[1] in present
         for key, page in CHAPTER_PAGES.items():

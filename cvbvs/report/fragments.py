@@ -83,11 +83,11 @@ def sort_labels(labels) -> list[str]:
     return sorted(set(labels), key=lambda s: (rank.get(s, len(rank)), s))
 
 
-def load_analysed(path: Path):
+def load_analysed(path: Path, extra: tuple = ()):
     import xarray as xr
 
     with xr.open_dataset(path) as ds:
-        keep = [v for v in KEEP_VARIABLES if v in ds.variables]
+        keep = [v for v in KEEP_VARIABLES + tuple(extra) if v in ds.variables]
         out = ds[keep].load()
     out.attrs = dict(ds.attrs)
     return out
@@ -125,7 +125,28 @@ class BookData:
         self.params = json.loads(ppath.read_text(encoding="utf-8"))
         self.studies: dict[str, StudyData] = {}
         self.missing: list[str] = []
+        #: regime maps (name -> results/maps/<name>.nc) and continuation sweeps (name ->
+        #: omega -> analysed dataset): the chapter "Where the dynamics live", not the
+        #: paper's chapters or claims
+        self.maps: dict[str, Path] = {}
+        self.continuations: dict[str, dict[float, Any]] = {}
         for name, rec in self.params["studies"].items():
+            if rec.get("map"):
+                path = self.results / "maps" / f"{name}.nc"
+                if path.is_file():
+                    self.maps[name] = path
+                else:
+                    self.missing.append(str(path))
+                continue
+            if rec.get("continuation"):
+                for w in rec["omegas"]:
+                    path = self.results / "analysed" / name / f"omega{format_number(w)}.nc"
+                    if path.is_file():
+                        self.continuations.setdefault(name, {})[w] = load_analysed(
+                            path, extra=("poincare_displacement",))
+                    else:
+                        self.missing.append(str(path))
+                continue
             sd = StudyData(name, rec)
             for w in rec["omegas"]:
                 path = self.results / "analysed" / name / f"omega{format_number(w)}.nc"

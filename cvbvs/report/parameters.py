@@ -156,6 +156,8 @@ def study_record(study: Mapping[str, Any], profile: Profile) -> dict[str, Any]:
         "fixed": fixed,
         "settings": dict(study.get("settings") or {}),
         "description": study.get("description", ""),
+        "map": bool(study.get("map")),
+        "continuation": study.get("continuation"),
         "linearisation": samples,
     }
 

@@ -43,7 +43,7 @@ rule regime_map:
         ENV
     input:
         analysed=lambda w: study_analysed(w.study),
-        code=ANALYSIS_SOURCES,
+        code=MAP_SOURCES,
     output:
         "results/maps/{study}.nc",
     log:

@@ -113,7 +113,10 @@ def point_of(wildcards):
 
 
 # --- analysis and tables -------------------------------------------------------------------
-ANALYSIS_SOURCES = sorted(str(p) for p in (PACKAGE / "analysis").glob("*.py")) + [
+# (regime_map.py stacks analysed datasets and is the map rule's code only)
+MAP_SOURCES = [str(PACKAGE / "analysis" / "regime_map.py")]
+ANALYSIS_SOURCES = sorted(str(p) for p in (PACKAGE / "analysis").glob("*.py")
+                          if str(p) not in MAP_SOURCES) + [
     str(PACKAGE / "data" / "paper_tables.md")
 ]
 

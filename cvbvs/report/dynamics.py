@@ -1,0 +1,219 @@
+"""Fragments of the chapter "Where the dynamics live": the regime maps, the continuation
+sweeps, and the verdict on an alternative reading of the parameters.  Every sentence is
+computed from results/maps/*.nc and the analysed continuation datasets.
+
+A cell is *rich* when its motion is period-k with k >= 2, quasi-periodic or chaotic;
+*unresolved* when it is transient or undecided (more periods would be needed to tell).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..analysis.classify import MOTION_CODES
+from .fmt import num, pct, table
+
+RICH_CODES = {MOTION_CODES["quasi-periodic"], MOTION_CODES["chaotic"]}
+UNRESOLVED_CODES = {MOTION_CODES["transient"], MOTION_CODES["undecided"]}
+#: the paper's excitation frequencies (all its studies): 1.07 .. 3.15
+PAPER_OMEGAS = (1.07, 3.15)
+
+
+def load_map(path: Path):
+    import xarray as xr
+
+    with xr.open_dataset(path) as ds:
+        return ds.load()
+
+
+def rich_mask(codes: np.ndarray) -> np.ndarray:
+    c = np.asarray(codes).astype(int)
+    return ((c >= 2) & (c < 100)) | np.isin(c, list(RICH_CODES))
+
+
+def label_of(code: int) -> str:
+    names = {v: k for k, v in MOTION_CODES.items()}
+    return f"period-{code}" if 0 < code < 100 else names.get(int(code), "undecided")
+
+
+def map_summary(m) -> dict[str, Any]:
+    """Counts, the rich cells' extent, the largest Lyapunov exponent, and rows with rich
+    motion inside the paper's parameter range and omegas."""
+    p = m.attrs["parameter"]
+    codes = np.asarray(m["motion"].values).astype(int)
+    lam = np.asarray(m["lyapunov_per_period"].values, dtype=float)
+    omegas, values = m["omega"].values, m[p].values
+    rich = rich_mask(codes)
+    counts: dict[str, int] = {}
+    for c in codes.ravel():
+        counts[label_of(c)] = counts.get(label_of(c), 0) + 1
+    out = {"name": json.loads(m.attrs.get("study", "{}")).get("name", ""), "parameter": p,
+           "profile": json.loads(m.attrs.get("study", "{}")).get("profile", ""),
+           "n": codes.size, "n_omega": omegas.size, "n_values": values.size,
+           "omega_range": (float(omegas.min()), float(omegas.max())),
+           "value_range": (float(values.min()), float(values.max())),
+           "counts": counts, "n_rich": int(rich.sum()),
+           "n_unresolved": int(np.isin(codes, list(UNRESOLVED_CODES)).sum()),
+           "n_unbounded": int((codes == MOTION_CODES["unbounded"]).sum())}
+    if np.isfinite(lam).any():
+        i, j = np.unravel_index(np.nanargmax(lam), lam.shape)
+        out["lyap_max"] = (float(lam[i, j]), float(omegas[i]), float(values[j]))
+    if "kernel_seconds" in m.variables:
+        out["kernel_seconds"] = float(np.nansum(m["kernel_seconds"].values))
+    out["bands"] = rich_bands(omegas, values, rich)
+    paper_rows = (omegas >= PAPER_OMEGAS[0]) & (omegas <= PAPER_OMEGAS[1])
+    out["n_paper_rows"] = int(paper_rows.sum())
+    out["n_rich_paper_omegas"] = int(rich[paper_rows].sum())
+    return out
+
+
+def rich_bands(omegas, values, rich) -> list[dict[str, Any]]:
+    """Runs of consecutive omega rows that hold rich cells, with the parameter interval of
+    those cells: where the map's rich dynamics live."""
+    bands, start = [], None
+    rows = rich.any(axis=1)
+    for i, has in enumerate(list(rows) + [False]):
+        if has and start is None:
+            start = i
+        elif not has and start is not None:
+            block = rich[start:i]
+            cols = np.flatnonzero(block.any(axis=0))
+            bands.append({"omega": (float(omegas[start]), float(omegas[i - 1])),
+                          "value": (float(values[cols[0]]), float(values[cols[-1]])),
+                          "cells": int(block.sum()), "rows": i - start})
+            start = None
+    return bands
+
+
+def map_md(s: dict[str, Any], figure: str | None) -> str:
+    p = s["parameter"]
+    lines = [f"### Map `{s['name']}`: ω × {p}, profile `{s['profile']}`", ""]
+    lines.append(f"{s['n_omega']} × {s['n_values']} = {s['n']} values: ω from "
+                 f"{num(s['omega_range'][0])} to {num(s['omega_range'][1])}, {p} from "
+                 f"{num(s['value_range'][0])} to {num(s['value_range'][1])}.")
+    if "kernel_seconds" in s:
+        lines.append(f"Integration took {num(s['kernel_seconds'], 3)} s of kernel time, "
+                     f"{num(1e3 * s['kernel_seconds'] / s['n'], 3)} ms per value.")
+    lines.append("")
+    order = sorted(s["counts"], key=lambda k: (not k.startswith("period-"),
+                                               int(k.split("-")[1]) if k.startswith("period-")
+                                               else 0, k))
+    lines.append(table(["motion", "cells", "share"],
+                       [[k, s["counts"][k], pct(s["counts"][k], s["n"])] for k in order]))
+    lines.append("")
+    if s["n_rich"] == 0:
+        lines.append(f"**No cell of this map shows rich motion** (period ≥ 2, quasi-periodic "
+                     f"or chaotic); {s['n_unresolved']} are transient or undecided.")
+    else:
+        lines.append(f"**{s['n_rich']} of {s['n']} cells ({pct(s['n_rich'], s['n'])}) show "
+                     f"rich motion**; {s['n_unresolved']} are transient or undecided. Where "
+                     f"they lie (runs of ω rows with rich cells):")
+        lines.append("")
+        lines.append(table(["ω from", "ω to", "rows", f"{p} from", f"{p} to", "rich cells"],
+                           [[num(b["omega"][0]), num(b["omega"][1]), b["rows"],
+                             num(b["value"][0]), num(b["value"][1]), b["cells"]]
+                            for b in s["bands"]]))
+    if "lyap_max" in s:
+        lam, w, v = s["lyap_max"]
+        lines.append("")
+        lines.append(f"Largest Lyapunov exponent on the map: {num(lam, 3)} per forcing period, "
+                     f"at ω = {num(w)}, {p} = {num(v)}.")
+    lines.append("")
+    lines.append(f"At the paper's excitation frequencies (ω in [{PAPER_OMEGAS[0]}, "
+                 f"{PAPER_OMEGAS[1]}], {s['n_paper_rows']} rows): {s['n_rich_paper_omegas']} "
+                 f"rich cells.")
+    if figure:
+        lines += ["", f"```{{figure}} /figures/maps/{figure}.png", f":name: map-{figure}",
+                  f":width: 100%", "",
+                  f"Regime map `{s['name']}`: (a) motion type, (b) largest Lyapunov exponent "
+                  f"per forcing period.", "```"]
+    return "\n".join(lines) + "\n"
+
+
+def hysteresis(up, down, dof: str = "yb1", rtol: float = 1e-2) -> np.ndarray:
+    """Per value: True where the upward and downward sweeps reached different attractors --
+    a different motion label, or periodic motions of the same period whose Poincare points
+    differ by more than ``rtol`` of the attractor's size."""
+    p = up.attrs["parameter"]
+    if not np.array_equal(up[p].values, down[p].values):
+        raise ValueError("the two sweeps have different values")
+    lab_u = up["motion_label"].values.astype(str)
+    lab_d = down["motion_label"].values.astype(str)
+    pu = up["poincare_displacement"].sel(dof=dof).values
+    pd = down["poincare_displacement"].sel(dof=dof).values
+    out = lab_u != lab_d
+    for i in np.flatnonzero(~out):
+        if not lab_u[i].startswith("period-"):
+            continue
+        k = int(lab_u[i].split("-")[1])
+        a, b = np.sort(pu[i, -k:]), np.sort(pd[i, -k:])
+        scale = max(np.nanmax(pu[i]) - np.nanmin(pu[i]), np.nanmax(np.abs(pu[i])), 1e-300)
+        out[i] = bool(np.nanmax(np.abs(a - b)) > rtol * scale)
+    return out
+
+
+def continuation_md(name: str, up, down, figure: bool) -> str:
+    p = up.attrs["parameter"]
+    x = up[p].values
+    diff = hysteresis(up, down)
+    omega = float(up.attrs["omega"])
+    lines = [f"### Continuation `{name}`: {p} up and down at ω = {num(omega)}", ""]
+    lu = up["motion_label"].values.astype(str)
+    ld = down["motion_label"].values.astype(str)
+    if not diff.any():
+        lines.append(f"The upward and the downward sweep reach the same attractor at every "
+                     f"one of the {x.size} values: no hysteresis, no coexisting attractors.")
+    else:
+        idx = np.flatnonzero(diff)
+        lines.append(f"At {idx.size} of {x.size} values the two sweeps end on different "
+                     f"attractors (coexisting attractors, hysteresis), {p} from "
+                     f"{num(x[idx[0]])} to {num(x[idx[-1]])}:")
+        lines.append("")
+        shown = idx if idx.size <= 12 else np.concatenate([idx[:6], idx[-6:]])
+        lines.append(table([p, "up", "down"], [[num(x[i]), lu[i], ld[i]] for i in shown]))
+        if idx.size > 12:
+            lines.append(f"\n({idx.size - 12} more values between these.)")
+    if figure:
+        lines += ["", f"```{{figure}} /figures/continuation/{name}.png",
+                  f":name: continuation-{name}", ":width: 100%", "",
+                  f"Continuation `{name}`: the upward sweep (blue dots) and the downward sweep "
+                  f"(red crosses) overlaid; bottom: their largest Lyapunov exponents.", "```"]
+    return "\n".join(lines) + "\n"
+
+
+def verdict_md(summaries: list[dict[str, Any]]) -> str:
+    """Is there one documented reading of the parameters under which the paper's sweeps mix
+    motions?  Judged on the maps of the paper's readings (profiles other than diagnostic)."""
+    readings = [s for s in summaries if s["profile"] != "diagnostic"]
+    if not readings:
+        return "No regime map of a reading of the paper's parameters was run.\n"
+    rich_at_paper = [s for s in readings if s["n_rich_paper_omegas"] > 0]
+    total = sum(s["n"] for s in readings)
+    rich = sum(s["n_rich"] for s in readings)
+    names = ", ".join(f"`{s['name']}`" for s in readings)
+    lines = []
+    if not rich_at_paper:
+        lines.append(
+            f"**No alternative profile.** On the maps of the paper's readings "
+            f"({names}; {total} values in all) no "
+            f"cell at the paper's excitation frequencies (ω in [{PAPER_OMEGAS[0]}, "
+            f"{PAPER_OMEGAS[1]}]) shows rich motion, over parameter ranges far wider than the "
+            f"paper's. We found no single documented change to the printed parameters that "
+            f"makes the paper's sweeps show a mix of motions, so no alternative profile is "
+            f"added; the maps are the evidence.")
+    else:
+        lines.append(
+            "**Rich motion at the paper's frequencies under a reading of the paper:** "
+            + "; ".join(f"`{s['name']}` ({s['n_rich_paper_omegas']} cells)"
+                        for s in rich_at_paper) + ".")
+    lines.append("")
+    lines.append(f"Over all their cells, {rich} of {total} ({pct(rich, total)}) show rich "
+                 f"motion" + (": " + "; ".join(
+                     f"`{s['name']}` at ω from {num(s['bands'][0]['omega'][0])} to "
+                     f"{num(s['bands'][-1]['omega'][1])}"
+                     for s in readings if s["bands"]) if rich else "") + ".")
+    return "\n".join(lines) + "\n"
