@@ -82,3 +82,26 @@ def test_continuation_figure_overlays_both_directions():
     assert {"sweep:up", "sweep:down"} <= gids
     with pytest.raises(ValueError, match="is not a continuation"):
         make_figure("continuation", [analysed(1.95, ["period_1"] * 6)])
+
+
+def test_map_summary_finds_the_rich_band(rows):
+    from cvbvs.report.dynamics import map_summary
+
+    s = map_summary(regime_map(rows))
+    # period-2 cells: row omega=2 (last three values) and the whole row omega=4
+    assert s["n_rich"] == 9 and s["counts"] == {"period-1": 9, "period-2": 9}
+    assert s["bands"] == [{"omega": (2.0, 4.0), "value": (0.01, 0.05), "cells": 9, "rows": 2}]
+    assert s["n_rich_paper_omegas"] == 3  # omega = 2 lies in [1.07, 3.15]
+
+
+def test_hysteresis_is_where_the_sweeps_reach_different_attractors():
+    from cvbvs.report.dynamics import hysteresis
+
+    up = analysed(1.95, ["period_1"] * 3 + ["period_2"] * 3, "c-up", "up")
+    down = analysed(1.95, ["period_1"] * 4 + ["period_2"] * 2, "c-down", "down")
+    assert hysteresis(up, down).tolist() == [False, False, False, True, False, False]
+    # the same labels but another branch: a shifted period-1 point at value 0
+    shifted = down.copy(deep=True)
+    shifted["poincare_displacement"][0] = shifted["poincare_displacement"][0] * 1.5
+    assert hysteresis(up, shifted).tolist()[0] is True
+    assert not hysteresis(up, up).any()
