@@ -9,6 +9,10 @@
 # needs neither numba nor its cache, ~0.5 s less per job); "jit" uses numba's JIT cache.
 kernel: aot
 
+# Run only some studies: `only: [kbN, fp]` (or `snakemake -j2 --config 'only=["kbN"]'`).
+# Every study below is still validated; an unknown name is an error.  Absent: all studies.
+# only: [kbN]
+
 # Run settings of every point (cvbvs.simulate.RunSettings); a study may override them.
 settings:
   # The literal profile's slowest mode decays by a factor e^-1.5 (omega = 3.15) to e^-4.8

@@ -290,9 +290,12 @@ def load_profile(name_or_path: str | Path | Mapping[str, Any]) -> Profile:
     else:
         path = Path(text_path)
         if not path.is_file():
+            looks_like_a_file = path.suffix in (".yaml", ".yml") or "/" in text_path
             raise ProfileError(
-                f"profile {text_path!r}: neither a built-in profile {builtin_profiles()} "
-                "nor a readable file"
+                f"profile {text_path!r}: "
+                + (f"no such file ({path.resolve()}); " if looks_like_a_file else "")
+                + f"neither a built-in profile (one of {builtin_profiles()}) "
+                "nor a readable YAML file"
             )
         text = path.read_text()
         source = f"profile {str(path)!r}"
@@ -300,7 +303,10 @@ def load_profile(name_or_path: str | Path | Mapping[str, Any]) -> Profile:
         data = yaml.safe_load(text)
     except yaml.YAMLError as err:
         raise ProfileError(f"{source}: not valid YAML ({err})") from None
-    return Profile.from_dict(data, source="profile")
+    try:
+        return Profile.from_dict(data, source="profile")
+    except ProfileError as err:  # name the file too: "profile 'x.yaml': profile.beam.E: ..."
+        raise ProfileError(f"{source}: {err}") from None
 
 
 def describe_fields() -> str:

@@ -29,9 +29,14 @@ from typing import Any, Mapping
 
 from .dataset import format_number
 from .dimensionless import OVERRIDABLE, coefficients
+from .model import assemble
 from .profile import ProfileError, load_profile
 from .simulate import SETTING_NAMES, RunSettings
+from .stability import MIN_STEPS_PER_PERIOD, steps_problem
 
+#: Top-level keys of a pipeline config (workflow/schemas/config.schema.yaml).
+CONFIG_KEYS = ("kernel", "only", "settings", "studies")
+KERNELS = ("aot", "jit")
 STUDY_KEYS = {"profile", "parameter", "grid", "omegas", "fixed", "options", "settings",
               "description"}
 
@@ -102,10 +107,15 @@ def _grid_values(path: str, grid: Any, parameter: str) -> tuple:
             raise ProfileError(f"{path}: 'values' cannot be combined with {sorted(set(grid) - {'values'})}")
         values = grid["values"]
         if not isinstance(values, list) or not values:
-            raise ProfileError(f"{path}.values: expected a non-empty list")
+            raise ProfileError(f"{path}.values: expected a non-empty list of strictly "
+                               f"increasing numbers, got {values!r}")
         for i, v in enumerate(values):
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise ProfileError(f"{path}.values[{i}]: expected a finite number, got {v!r}")
+        for i in range(1, len(values)):
+            if not values[i] > values[i - 1]:
+                raise ProfileError(f"{path}.values: must be strictly increasing, got {values!r}"
+                                   f" ({values[i]!r} at [{i}] follows {values[i - 1]!r})")
         out = tuple(values)
     else:
         missing = {"step", "first", "last"} - set(grid)
@@ -152,6 +162,9 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
         profile = load_profile(spec["profile"])
     except ProfileError as err:
         raise ProfileError(f"{here}.profile: {err}") from None
+    if not isinstance(spec.get("options") or {}, Mapping):
+        raise ProfileError(f"{here}.options: expected a mapping of option -> value "
+                           f"(see `cvbvs profile fields`), got {spec['options']!r}")
     options = dict(spec.get("options") or {})
     if options:
         try:
@@ -165,6 +178,9 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
     for i, w in enumerate(omegas):
         if isinstance(w, bool) or not isinstance(w, (int, float)) or not w > 0:
             raise ProfileError(f"{here}.omegas[{i}]: expected a number > 0, got {w!r}")
+    for key in ("fixed", "settings"):
+        if not isinstance(spec.get(key) or {}, Mapping):
+            raise ProfileError(f"{here}.{key}: expected a mapping, got {spec[key]!r}")
     fixed = dict(spec.get("fixed") or {})
     for key in fixed:
         if key not in OVERRIDABLE or key in ("omega", parameter):
@@ -176,27 +192,63 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
             raise ProfileError(f"{here}.settings.{key}: unknown run setting "
                                f"(allowed: {list(SETTING_NAMES)})")
     try:
-        RunSettings(**settings)
+        run_settings = RunSettings(**settings)
     except ProfileError as err:
         raise ProfileError(f"{here}.{err}") from None
     # Every point's parameters must be valid; checking the grid's ends and each omega
-    # catches range errors (b outside [0, 1], mu <= 0 ...) before any job starts.
+    # catches range errors (b outside [0, 1], mu <= 0 ...) before any job starts, and a step
+    # too long for the method's stability (cheap linear algebra: no job runs for it).
+    if run_settings.steps_per_period < MIN_STEPS_PER_PERIOD:
+        raise ProfileError(f"{here}.settings.steps_per_period: must be >= "
+                           f"{MIN_STEPS_PER_PERIOD} (the forcing period must be resolved), "
+                           f"got {run_settings.steps_per_period}")
     for w in omegas:
-        for v in {values[0], values[-1]}:
+        for v in dict.fromkeys((values[0], values[-1])):
             try:
-                coefficients(profile, **{**fixed, "omega": w, parameter: v})
+                coeffs = coefficients(profile, **{**fixed, "omega": w, parameter: v})
             except ProfileError as err:
                 where = "fixed" if str(err).split(":")[0] in fixed else "grid"
                 raise ProfileError(f"{here}.{where}: {err}") from None
+            problem = steps_problem(assemble(coeffs), run_settings.method,
+                                    run_settings.steps_per_period)
+            if problem:
+                raise ProfileError(f"{here}.settings.steps_per_period: at omega={w}, "
+                                   f"{parameter}={format_number(v)}: {problem}")
     return Study(name=name, profile=str(spec["profile"]), parameter=parameter, values=values,
                  omegas=tuple(omegas), fixed=fixed, settings=settings,
                  description=str(spec.get("description", "")), options=options)
 
 
 def load_studies(config: Mapping[str, Any]) -> dict[str, Study]:
-    """All studies of a pipeline config (``config["studies"]``, ``config["settings"]``)."""
-    global_settings = dict(config.get("settings") or {})
+    """The studies of a pipeline config (``config["studies"]``, ``config["settings"]``).
+
+    Every study is validated; with ``config["only"]`` (a list of study names) only those
+    are returned, so the pipeline runs just them.
+    """
+    if not isinstance(config, Mapping):
+        raise ProfileError(f"config: expected a mapping, got {type(config).__name__}")
+    for key in config:
+        if key not in CONFIG_KEYS:
+            raise ProfileError(f"{key}: unknown top-level key (allowed: {list(CONFIG_KEYS)})")
+    kernel = config.get("kernel", "aot")
+    if kernel not in KERNELS:
+        raise ProfileError(f"kernel: must be one of {list(KERNELS)}, got {kernel!r}")
+    global_settings = config.get("settings") or {}
+    if not isinstance(global_settings, Mapping):
+        raise ProfileError(f"settings: expected a mapping of run settings "
+                           f"(allowed: {list(SETTING_NAMES)}), got {global_settings!r}")
     studies = config.get("studies")
     if not isinstance(studies, Mapping) or not studies:
         raise ProfileError("studies: expected a non-empty mapping of study name -> study")
-    return {name: load_study(name, spec, global_settings) for name, spec in studies.items()}
+    loaded = {name: load_study(name, spec, dict(global_settings))
+              for name, spec in studies.items()}
+    only = config.get("only")
+    if only is None:
+        return loaded
+    if not isinstance(only, list) or not only or not all(isinstance(n, str) for n in only):
+        raise ProfileError(f"only: expected a non-empty list of study names (one of "
+                           f"{list(studies)}), got {only!r}")
+    for i, name in enumerate(only):
+        if name not in studies:
+            raise ProfileError(f"only[{i}]: unknown study {name!r} (one of {list(studies)})")
+    return {name: loaded[name] for name in studies if name in only}

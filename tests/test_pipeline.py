@@ -7,7 +7,6 @@ the config without touching the checkout; jobs import the copied package via PYT
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -157,27 +156,6 @@ def test_each_stage_reruns_from_the_code_it_depends_on(project):
     assert dry_run_counts(project) == {}
 
 
-@pytest.mark.pipeline
-@pytest.mark.parametrize(
-    "change, field",
-    [
-        (lambda c: c["studies"]["kbN"]["fixed"].update(b=1.5), "['studies']['kbN']['fixed']['b']"),
-        (lambda c: c["studies"]["kbN"].update(profile="no-such-profile"),
-         "studies.kbN.profile"),
-        (lambda c: c["studies"]["fp"]["grid"].update(first=-200), "studies.fp.grid"),
-        (lambda c: c["studies"]["kbN"].update(colour="red"), "'colour' was unexpected"),
-        (lambda c: c["settings"].update(steps_per_period=100),
-         "studies.kbN.settings.dense_per_period"),
-    ],
-)
-def test_bad_config_is_rejected_before_any_job(project, tmp_path, change, field):
-    bad = tmp_path / "bad"
-    bad.mkdir()
-    for item in ("Snakefile", "workflow", "cvbvs", "config"):
-        os.symlink(project / item, bad / item) if item != "config" else shutil.copytree(
-            project / item, bad / item)
-    edit_config(bad, change)
-    proc = run_snakemake(bad, "-j1", check=False)
-    assert proc.returncode != 0
-    assert field in proc.stdout + proc.stderr
-    assert not (bad / "results").exists()
+# The bad-config cases that were here (b = 1.5, an unknown profile, a grid that moves b
+# outside [0, 1], an unknown study key, dense_per_period not dividing steps_per_period) are in
+# tests/test_bad_input.py with the rest.

@@ -12,11 +12,13 @@ from cvbvs.plots.registry import PAPER_FIGURES
 from cvbvs.profile import ProfileError
 from cvbvs.studies import load_studies
 
-validate(config, workflow.source_path("../schemas/config.schema.yaml"))
+# cvbvs's own checks first: their messages name the field and its allowed values (the JSON
+# schema's do not list allowed keys); the schema then stands behind them and sets defaults.
 try:
     STUDIES = load_studies(config)
 except ProfileError as err:  # a bad config stops here, before any job, naming the field
     sys.exit(f"cvbvs: invalid configuration: {err}")
+validate(config, workflow.source_path("../schemas/config.schema.yaml"))
 
 # Every point, keyed the way its file is named.
 POINTS = {

@@ -11,6 +11,12 @@ properties:
     type: string
     enum: [aot, jit]
     default: aot
+  only:
+    description: >-
+      run only these studies (names of entries of `studies`); every study is still validated
+    type: array
+    minItems: 1
+    items: {type: string}
   settings:
     description: run settings of every point (cvbvs.simulate.RunSettings)
     $ref: "#/$defs/settings"
@@ -26,7 +32,7 @@ $defs:
     properties:
       transient_periods: {type: integer, minimum: 0}
       sampled_periods: {type: integer, minimum: 1}
-      steps_per_period: {type: integer, minimum: 1}
+      steps_per_period: {type: integer, minimum: 16}
       dense_per_period: {type: integer, minimum: 1}
       dense_periods: {type: [integer, "null"], minimum: 0}
       method: {type: string, enum: [etdrk4, rk4]}
@@ -48,7 +54,8 @@ $defs:
             additionalProperties: false
             required: [values]
             properties:
-              values: {type: array, minItems: 1, items: {type: number}}
+              values: {type: array, minItems: 1, items: {type: number},
+                       description: strictly increasing}
           - type: object
             additionalProperties: false
             required: [step, first, last]
