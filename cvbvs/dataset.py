@@ -157,6 +157,26 @@ def write_netcdf(ds, path: str | os.PathLike) -> Path:
     return path
 
 
+class DatasetFileError(ValueError):
+    """A NetCDF output is truncated or not a NetCDF file at all."""
+
+
+def open_dataset(path: str | os.PathLike) -> "xarray.Dataset":
+    """Read a whole cvbvs NetCDF file into memory; a truncated or corrupt file raises
+    :class:`DatasetFileError` naming it and the command that regenerates it."""
+    import shlex
+
+    import xarray as xr
+
+    try:
+        with xr.open_dataset(path) as ds:
+            return ds.load()
+    except (OSError, ValueError, RuntimeError, KeyError) as err:
+        raise DatasetFileError(
+            f"{path}: not a complete NetCDF file ({type(err).__name__}: {err}); regenerate "
+            f"it with: rm -f {shlex.quote(str(path))} && snakemake -j2") from None
+
+
 # --- gathering one study's per-value files (cvbvs.pointfile) into one dataset per omega ---
 
 #: Per-value variables of a study dataset: name -> (long_name, units).
@@ -164,7 +184,6 @@ STUDY_VARIABLES: dict[str, tuple[str, str]] = {
     "status": ("integration outcome", "1"),
     "stopped_at_period": ("forcing periods integrated before an unbounded stop (NaN: ran to "
                           "the end)", "1"),
-    "kernel_seconds": ("time spent in the integration kernel", "s"),
     "omega_tau": ("forcing frequency in tau units", "1"),
     "displacement_min": ("minimum of displacement / L over the dense record", "1"),
     "displacement_max": ("maximum of displacement / L over the dense record", "1"),
@@ -189,6 +208,32 @@ PARAMETERS: dict[str, tuple[str, str]] = {
 }
 
 
+def read_study_points(paths: list, study: dict[str, Any]) -> list:
+    """Every per-value file of a study, checked; one :class:`~cvbvs.pointfile.PointFileError`
+    names every file that is truncated, corrupt or does not fit the study's settings, with
+    the command that regenerates them."""
+    from .pointfile import PointFileError, check_point_shapes, read_point_npz
+
+    records, problems = [], {}
+    for path in paths:
+        try:
+            arrays, meta = read_point_npz(path)
+        except PointFileError as err:
+            problems.update(err.problems)
+            continue
+        why = check_point_shapes(arrays, meta, study["settings"]) if "settings" in study \
+            else None
+        if why:
+            problems[str(path)] = why
+            continue
+        records.append((arrays, meta))
+    if problems:
+        raise PointFileError(problems)
+    if not records:
+        raise ValueError("study_dataset: no per-value files")
+    return records
+
+
 def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray.Dataset":
     """Gather one study's per-value files (one omega) into a Dataset along ``parameter``.
 
@@ -197,9 +242,7 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     """
     import xarray as xr
 
-    from .pointfile import read_point_npz
-
-    records = [read_point_npz(p) for p in paths]
+    records = read_study_points(paths, study)
     values = [meta["overrides"][parameter] for _, meta in records]
     order = np.argsort(values, kind="stable")
     records = [records[i] for i in order]
@@ -252,7 +295,6 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
                 "stopped_at_period": (parameter, np.array(
                     [np.nan if m["stopped_at_period"] is None else m["stopped_at_period"]
                      for _, m in records])),
-                "kernel_seconds": (parameter, per_value("kernel_seconds")),
                 "omega_tau": (parameter, per_value("omega_tau")),
                 "displacement_min": ((parameter, "dof"), np.nanmin(q_dense, axis=1)),
                 "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
@@ -293,6 +335,9 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
         "profile": first["profile"],
         "settings": json.dumps(first["settings"]),
         "coefficients_first_value": json.dumps(first["coefficients"]),
+        # wall time, per value in the order of the coordinate: an attribute, not a data
+        # variable, because it differs between identical runs (the data must not)
+        "kernel_seconds": per_value("kernel_seconds"),
         **provenance(),
     })
     return ds

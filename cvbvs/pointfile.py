@@ -45,8 +45,85 @@ def write_point_npz(result, path: str | os.PathLike, spec: str = "") -> Path:
     return path
 
 
+#: Keys every per-value file's metadata carries (see :func:`write_point_npz`).
+META_KEYS = ("status", "stopped_at_period", "profile", "overrides", "settings", "coefficients",
+             "omega_tau", "kernel_seconds")
+
+
+class PointFileError(ValueError):
+    """One or more per-value files are truncated, corrupt or inconsistent with their study."""
+
+    def __init__(self, problems: dict[str, str], output: str | None = None):
+        self.problems = dict(problems)
+        self.output = output
+        lines = [f"{len(self.problems)} per-value file(s) cannot be read:"]
+        lines += [f"  {path}: {why}" for path, why in self.problems.items()]
+        lines.append("Regenerate them (in the project directory) with:")
+        lines.append(f"  {regenerate_command(list(self.problems), output)}")
+        super().__init__("\n".join(lines))
+
+
+def _quote(path) -> str:
+    import shlex
+
+    return shlex.quote(str(path))
+
+
+def regenerate_command(paths: list, output: str | None = None) -> str:
+    """The shell command that recomputes these per-value files and everything after them.
+
+    Snakemake recreates a missing file only when something downstream must run, so the
+    command also forces the job that reads them (``output``: the study dataset)."""
+    command = f"rm -f {' '.join(_quote(p) for p in paths)} && snakemake -j2"
+    return f"{command} --forcerun {_quote(output)}" if output else command
+
+
 def read_point_npz(path: str | os.PathLike) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
-    with np.load(path) as data:
-        arrays = {k: data[k] for k in POINT_ARRAYS}
-        meta = json.loads(str(data["meta"]))
+    """The arrays and metadata of one per-value file.
+
+    Raises :class:`PointFileError` naming the file if it is truncated, not an .npz, or lacks
+    an array or a metadata key.
+    """
+    import zipfile
+
+    try:
+        with np.load(path) as data:
+            arrays = {k: data[k] for k in POINT_ARRAYS}
+            meta = json.loads(str(data["meta"]))
+    except FileNotFoundError:
+        raise PointFileError({str(path): "missing"}) from None
+    except KeyError as err:
+        raise PointFileError({str(path): f"no array {err} (an incomplete file)"}) from None
+    except (zipfile.BadZipFile, EOFError, OSError, ValueError) as err:
+        raise PointFileError({str(path): f"truncated or corrupt ({type(err).__name__}: "
+                                         f"{err})"}) from None
+    lacking = [k for k in META_KEYS if not isinstance(meta, dict) or k not in meta]
+    if lacking:
+        raise PointFileError({str(path): f"metadata lacks {lacking}"})
     return arrays, meta
+
+
+def check_point_shapes(arrays: dict[str, np.ndarray], meta: dict[str, Any],
+                       settings: dict[str, Any]) -> str | None:
+    """Why a file does not fit its study's run settings (None if it does)."""
+    from .simulate import RunSettings
+
+    expected = RunSettings(**settings)
+    try:
+        m = int(meta["coefficients"]["n_modes"]) + 2
+    except (KeyError, TypeError, ValueError):
+        return "metadata lacks coefficients.n_modes"
+    shapes = {
+        "poincare": (expected.sampled_periods, 2 * m),
+        "dense": (expected.n_dense_periods * expected.dense_per_period, 2 * m),
+        "poincare_time": (expected.sampled_periods,),
+        "dense_time": (expected.n_dense_periods * expected.dense_per_period,),
+        "q_static": (m,),
+    }
+    for name, shape in shapes.items():
+        if arrays[name].shape != shape:
+            return (f"array {name} has shape {arrays[name].shape}, the study's settings give "
+                    f"{shape}")
+    if meta["status"] not in ("ok", "unbounded"):
+        return f"status {meta['status']!r} is neither 'ok' nor 'unbounded'"
+    return None

@@ -1,15 +1,12 @@
 """Classify every value of one study dataset and merge the analysis into it (thin)."""
 import sys
 
-import xarray as xr
-
 from cvbvs.analysis.study import analyse_study
-from cvbvs.dataset import write_netcdf
+from cvbvs.dataset import open_dataset, write_netcdf
 
 with open(snakemake.log[0], "w") as log:  # noqa: F821  (snakemake injects this object)
     sys.stderr = log
-    with xr.open_dataset(snakemake.input.dataset) as ds:  # noqa: F821
-        ds = ds.load()
+    ds = open_dataset(snakemake.input.dataset)  # noqa: F821
     analysis = analyse_study(ds)
     write_netcdf(ds.merge(analysis, combine_attrs="override"), snakemake.output[0])  # noqa: F821
     counts = analysis["motion_label"].to_series().value_counts().to_dict()

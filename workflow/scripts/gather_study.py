@@ -3,10 +3,17 @@ import json
 import sys
 
 from cvbvs.dataset import study_dataset, write_netcdf
+from cvbvs.pointfile import PointFileError
 
 with open(snakemake.log[0], "w") as log:  # noqa: F821  (snakemake injects this object)
     sys.stderr = log
-    ds = study_dataset(list(snakemake.input.sims), snakemake.params.parameter,  # noqa: F821
-                       json.loads(snakemake.params.study))  # noqa: F821
+    try:
+        ds = study_dataset(list(snakemake.input.sims), snakemake.params.parameter,  # noqa: F821
+                           json.loads(snakemake.params.study))  # noqa: F821
+    except PointFileError as err:  # name the bad files where the user sees them, not only in the log
+        message = f"cvbvs: {PointFileError(err.problems, output=snakemake.output[0])}"  # noqa: F821
+        print(message, file=log)
+        print(message, file=sys.__stderr__)
+        raise SystemExit(1)
     write_netcdf(ds, snakemake.output[0])  # noqa: F821
     print(f"{len(snakemake.input.sims)} values -> {snakemake.output[0]}", file=log)  # noqa: F821
