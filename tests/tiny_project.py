@@ -24,11 +24,21 @@ def copy_project(dest: Path, items=("Snakefile", "workflow", "cvbvs", "profiles"
     return dest
 
 
-def run_snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-    env = {**os.environ, "PYTHONPATH": str(workdir)}
+def snakemake_env(workdir: Path) -> dict[str, str]:
+    """Jobs import the copied package; their `python` is this interpreter (its bin first)."""
+    env = {**os.environ, "PYTHONPATH": str(workdir),
+           "PATH": os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]])}
     env.pop("CVBVS_AOT_DIR", None)
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "--directory", str(workdir),
-                           *args], cwd=workdir, env=env, capture_output=True, text=True,
+    return env
+
+
+def snakemake_command(workdir: Path, *args: str) -> list[str]:
+    return [sys.executable, "-m", "snakemake", "--directory", str(workdir), *args]
+
+
+def run_snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    proc = subprocess.run(snakemake_command(workdir, *args), cwd=workdir,
+                          env=snakemake_env(workdir), capture_output=True, text=True,
                           timeout=1800)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {args} failed:\n{proc.stdout}\n{proc.stderr}")

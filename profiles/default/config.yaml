@@ -3,3 +3,7 @@
 # ready jobs each round, which with ~2 000 cheap per-value jobs costs the main process more
 # CPU than the jobs' own start-up (measured: ~0.2 s per job on this machine).
 scheduler: greedy
+# After a crash (SIGKILL, power loss) the jobs that were running are marked incomplete: rerun
+# them instead of refusing to start.  Their outputs are written atomically (temporary file,
+# then rename), so no partial file ever sits under a final name; see README "Running".
+rerun-incomplete: true
