@@ -9,7 +9,7 @@
 # needs neither numba nor its cache, ~0.5 s less per job); "jit" uses numba's JIT cache.
 kernel: aot
 
-# Run only some studies: `only: [kbN, fp]` (or `snakemake -j2 --config 'only=["kbN"]'`).
+# Run only some studies: `only: [kbN, fp]` (their tables and figures follow).
 # Every study below is still validated; an unknown name is an error.  Absent: all studies.
 # only: [kbN]
 
