@@ -9,6 +9,10 @@
 # needs neither numba nor its cache, ~0.5 s less per job); "jit" uses numba's JIT cache.
 kernel: aot
 
+# Run only some studies: `only: [kbN, fp]` (their tables and figures follow).
+# Every study below is still validated; an unknown name is an error.  Absent: all studies.
+# only: [kbN]
+
 # Run settings of every point (cvbvs.simulate.RunSettings); a study may override them.
 settings:
   # The literal profile's slowest mode decays by a factor e^-1.5 (omega = 3.15) to e^-4.8
@@ -172,7 +176,10 @@ studies:
     grid: {from: 1.0, to: 1.0e+5, num: 60, spacing: log}
     omegas: {from: 0.5, to: 600.0, num: 50, spacing: log}
     fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
-    settings: {sampled_periods: 120, dense_periods: 120}
+    # A soft linear foundation lets the static load push the beam far into the cubic
+    # foundation, whose tangent stiffness ETDRK4 treats explicitly: at omega = 0.5 and
+    # kbL = 1 the step-stability check (cvbvs.stability) asks for 998 steps per period.
+    settings: {sampled_periods: 120, dense_periods: 120, steps_per_period: 1024}
     batch: 60
     map: true
   map-light-beam-fp:

@@ -260,7 +260,7 @@ def full_book(tmp_path_factory) -> Path:
 
     for name, s in studies.items():
         if s["map"]:
-            rows = [ds.assign(kernel_seconds=(s["parameter"], np.full(len(s["values"]), 0.1)))
+            rows = [ds.assign_attrs(kernel_seconds=np.full(len(s["values"]), 0.1))
                     for (n, _), ds in analysed.items() if n == name]
             path = results / "maps" / f"{name}.nc"
             path.parent.mkdir(parents=True, exist_ok=True)

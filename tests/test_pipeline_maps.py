@@ -63,8 +63,6 @@ def test_batched_datasets_equal_per_value_datasets(project):
         with xr.open_dataset(project / f"results/datasets/map/omega{omega}.nc") as a, \
                 xr.open_dataset(project / f"results/datasets/unbatched/omega{omega}.nc") as b:
             for name in a.data_vars:
-                if name == "kernel_seconds":  # wall time: the one thing that may differ
-                    continue
                 np.testing.assert_array_equal(a[name].values, b[name].values, err_msg=name)
 
 

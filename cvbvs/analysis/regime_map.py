@@ -15,7 +15,7 @@ import numpy as np
 
 #: per-value variables of an analysed study dataset that the map keeps
 MAP_VARIABLES = ("motion", "motion_period", "lyapunov_per_period", "lyapunov_converged",
-                 "status", "spectrum_continuous_fraction", "kernel_seconds")
+                 "status", "spectrum_continuous_fraction")
 
 
 def regime_map(datasets) -> "xarray.Dataset":
@@ -58,6 +58,9 @@ def regime_map(datasets) -> "xarray.Dataset":
         "profile": first.get("profile", ""),
         "settings": first.get("settings", ""),
         "motion_counts": json.dumps(motion_counts(out)),
+        # integration wall time of all cells (an attribute: it differs between identical runs)
+        "kernel_seconds": float(sum(np.sum(d.attrs.get("kernel_seconds", np.nan))
+                                    for d in ordered)),
         **{k: first[k] for k in ("versions", "git_commit") if k in first},
     })
     return out

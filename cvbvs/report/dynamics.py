@@ -62,8 +62,8 @@ def map_summary(m) -> dict[str, Any]:
     if np.isfinite(lam).any():
         i, j = np.unravel_index(np.nanargmax(lam), lam.shape)
         out["lyap_max"] = (float(lam[i, j]), float(omegas[i]), float(values[j]))
-    if "kernel_seconds" in m.variables:
-        out["kernel_seconds"] = float(np.nansum(m["kernel_seconds"].values))
+    if np.isfinite(m.attrs.get("kernel_seconds", np.nan)):
+        out["kernel_seconds"] = float(m.attrs["kernel_seconds"])
     out["bands"] = rich_bands(omegas, values, rich)
     paper_rows = (omegas >= PAPER_OMEGAS[0]) & (omegas <= PAPER_OMEGAS[1])
     out["n_paper_rows"] = int(paper_rows.sum())

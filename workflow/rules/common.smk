@@ -12,16 +12,23 @@ from cvbvs.plots.registry import PAPER_FIGURES
 from cvbvs.profile import ProfileError
 from cvbvs.studies import batch_job_spec, load_studies
 
-validate(config, workflow.source_path("../schemas/config.schema.yaml"))
+# cvbvs's own checks first: their messages name the field and its allowed values (the JSON
+# schema's do not list allowed keys); the schema then stands behind them and sets defaults.
 try:
     STUDIES = load_studies(config)
 except ProfileError as err:  # a bad config stops here, before any job, naming the field
     sys.exit(f"cvbvs: invalid configuration: {err}")
+validate(config, workflow.source_path("../schemas/config.schema.yaml"))
 
 # Every point, keyed the way its file is named.
 POINTS = {
     (name, p.omega_key, p.key): p for name, study in STUDIES.items() for p in study.points()
 }
+# (study, omega key) -> its points in run order; input functions run once per job, so they
+# look points up here rather than rebuilding a study's points (10^4 for a map) each time.
+OMEGA_POINTS = {}
+for _p in POINTS.values():
+    OMEGA_POINTS.setdefault((_p.study, _p.omega_key), []).append(_p)
 
 # The science code a simulation depends on.  Snakemake does not follow imports, so naming
 # these files as inputs is what makes an edit of the model or integrator rerun the sims.
@@ -69,7 +76,7 @@ def dataset_file(study, omega_key):
 
 
 def omega_points(wildcards):
-    return [p for p in STUDIES[wildcards.study].points() if p.omega_key == wildcards.omega]
+    return OMEGA_POINTS[(wildcards.study, wildcards.omega)]
 
 
 def study_sims(wildcards):
@@ -129,7 +136,7 @@ def analysed_file(study, omega_key):
 
 
 def study_analysed(study):
-    return sorted({analysed_file(study, p.omega_key) for p in STUDIES[study].points()})
+    return sorted(analysed_file(study, w) for s, w in OMEGA_POINTS if s == study)
 
 
 def all_analysed():
