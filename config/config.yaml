@@ -194,6 +194,32 @@ studies:
     settings: {sampled_periods: 120, dense_periods: 120}
     batch: 60
     map: true
+  # Above omega ~ 100 the maps above are not resolved: a forcing period is short beside the
+  # decay time of the lightly damped first beam mode (damping ratio 0.0029 at 269 in the
+  # literal profile, 0.0026 at 269 in light-beam), so 200 transient periods leave e^-1.6 of a
+  # transient at omega = 600.  These two maps cover that band with transients long enough for
+  # e^-15 at its top (literal: 0.0082 e-folds per period at omega = 600; light-beam: 0.0037
+  # at 1200).
+  map-literal-fp-high:
+    description: Literal profile, omega x fp on the band omega = 100 .. 600 with 2000 transient periods
+    profile: literal
+    parameter: fp
+    grid: {from: 1.0e-3, to: 1.0, num: 50, spacing: log}
+    omegas: {from: 100.0, to: 600.0, num: 30, spacing: log}
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 2000, sampled_periods: 120, dense_periods: 120}
+    batch: 50
+    map: true
+  map-light-beam-fp-high:
+    description: Light-beam profile, omega x fp on the band omega = 50 .. 1200 with 4000 transient periods
+    profile: light-beam
+    parameter: fp
+    grid: {from: 1.0e-3, to: 1.0, num: 30, spacing: log}
+    omegas: {from: 50.0, to: 1200.0, num: 25, spacing: log}
+    fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 4000, sampled_periods: 120, dense_periods: 120}
+    batch: 30
+    map: true
   map-diag-fp:
     description: Diagnostic profile, omega x fp (natural frequencies 9.8, 38.7, 115, 958)
     profile: diagnostic

@@ -21,7 +21,8 @@ def analysed(omega, motion, study_name="m", continuation=None):
     b = np.array([[3e-4 if m == "period_2" else 0.0] * 4 for m in motion])
     ds = synthetic_study("fp", values=np.linspace(0.01, 0.05, n), amplitudes=(a, b),
                          study_name=study_name)
-    ds["lyapunov_per_period"] = ("fp", np.where(b[:, 0] > 0, -0.2, -0.9) + 0.01 * omega)
+    # settled: |lambda| x 20 transient periods > 10 e-folds
+    ds["lyapunov_per_period"] = ("fp", np.where(b[:, 0] > 0, -0.6, -0.9) + 0.01 * omega)
     ds.attrs["omega"] = omega  # the synthetic signals stay those of OMEGA: only labels matter
     if continuation:
         info = json.loads(ds.attrs["study"])
@@ -92,6 +93,17 @@ def test_map_summary_finds_the_rich_band(rows):
     assert s["n_rich"] == 9 and s["counts"] == {"period-1": 9, "period-2": 9}
     assert s["bands"] == [{"omega": (2.0, 4.0), "value": (0.01, 0.05), "cells": 9, "rows": 2}]
     assert s["n_rich_paper_omegas"] == 3  # omega = 2 lies in [1.07, 3.15]
+    assert s["n_unresolved_rows"] == 0
+
+
+def test_a_row_whose_transient_has_not_died_out_is_unresolved(rows):
+    from cvbvs.report.dynamics import map_summary
+
+    m = regime_map(rows)
+    m["lyapunov_per_period"][2] = -0.1  # x 20 transient periods: e^-2 of it left
+    s = map_summary(m)
+    assert s["n_unresolved_rows"] == 1 and s["unresolved_omegas"] == (4.0, 4.0)
+    assert s["n_rich"] == 3 and s["n_rich_in_unresolved_rows"] == 6
 
 
 def test_hysteresis_is_where_the_sweeps_reach_different_attractors():

@@ -4,11 +4,15 @@ exponent.  Input: a map dataset of :func:`cvbvs.analysis.regime_map.regime_map`.
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.colors import BoundaryNorm, ListedColormap, TwoSlopeNorm
+from matplotlib.colors import BoundaryNorm, ListedColormap, SymLogNorm
 from matplotlib.patches import Patch
 from matplotlib.ticker import NullFormatter, ScalarFormatter
 
 from . import style as st
+
+
+#: below this |lambda| per period the colour scale is linear (the classifier's "zero")
+LINEAR_LYAPUNOV = 0.05
 
 
 def cell_edges(centres: np.ndarray) -> np.ndarray:
@@ -59,8 +63,11 @@ def regime_map_figure(ds, title: bool = True):
     lam = np.asarray(ds["lyapunov_per_period"].values, dtype=float)
     finite = lam[np.isfinite(lam)]
     span = max(float(np.max(np.abs(finite))) if finite.size else 1.0, 1e-3)
-    mesh = axes[1].pcolormesh(xe, we, np.ma.masked_invalid(lam), cmap="RdBu_r",
-                              norm=TwoSlopeNorm(0.0, -span, span), rasterized=True)
+    # symmetric-log: contraction rates reach -10 per period at low omega (a long period),
+    # while the sign change near 0 is what matters; linear within |lambda| < 0.05
+    norm = SymLogNorm(linthresh=LINEAR_LYAPUNOV, vmin=-span, vmax=span, base=10)
+    mesh = axes[1].pcolormesh(xe, we, np.ma.masked_invalid(lam), cmap="RdBu_r", norm=norm,
+                              rasterized=True)
     fig.colorbar(mesh, ax=axes[1], label="largest Lyapunov exponent\nper forcing period")
     for ax, letter in zip(axes, "ab"):
         if _is_log(w):

@@ -3,7 +3,16 @@ sweeps, and the verdict on an alternative reading of the parameters.  Every sent
 computed from results/maps/*.nc and the analysed continuation datasets.
 
 A cell is *rich* when its motion is period-k with k >= 2, quasi-periodic or chaotic;
-*unresolved* when it is transient or undecided (more periods would be needed to tell).
+*unresolved* when it is transient or undecided (more periods would be needed to tell).  A row
+(one omega) with more than :data:`UNRESOLVED_ROW` of its cells unresolved is an *unresolved
+row*: its transients outlast the run, so its other labels are not trusted either; rich cells
+are counted only in resolved rows, and those of unresolved rows are reported apart.
+
+A cell also counts as unresolved when its largest Lyapunov exponent says the transient had
+not died out: for an attracting periodic orbit the largest exponent is the decay rate of the
+slowest transient, so lambda < 0 with |lambda| x transient periods < :data:`SETTLED_EFOLDS`
+leaves more than e^-10 of the initial transient in the record.  (At high omega a forcing
+period is short beside the decay time of the lightly damped beam modes.)
 """
 
 from __future__ import annotations
@@ -19,6 +28,8 @@ from .fmt import num, pct, table
 
 RICH_CODES = {MOTION_CODES["quasi-periodic"], MOTION_CODES["chaotic"]}
 UNRESOLVED_CODES = {MOTION_CODES["transient"], MOTION_CODES["undecided"]}
+UNRESOLVED_ROW = 0.1
+SETTLED_EFOLDS = 10.0
 #: the paper's excitation frequencies (all its studies): 1.07 .. 3.15
 PAPER_OMEGAS = (1.07, 3.15)
 
@@ -47,7 +58,16 @@ def map_summary(m) -> dict[str, Any]:
     codes = np.asarray(m["motion"].values).astype(int)
     lam = np.asarray(m["lyapunov_per_period"].values, dtype=float)
     omegas, values = m["omega"].values, m[p].values
-    rich = rich_mask(codes)
+    try:
+        transient = float(json.loads(m.attrs.get("settings", "{}"))["transient_periods"])
+    except (KeyError, TypeError, ValueError):
+        transient = np.inf
+    with np.errstate(invalid="ignore"):
+        unsettled = (lam < 0) & (lam * transient > -SETTLED_EFOLDS)
+    unresolved = np.isin(codes, list(UNRESOLVED_CODES)) | unsettled
+    bad_rows = unresolved.mean(axis=1) > UNRESOLVED_ROW
+    rich_all = rich_mask(codes)
+    rich = rich_all & ~bad_rows[:, None]
     counts: dict[str, int] = {}
     for c in codes.ravel():
         counts[label_of(c)] = counts.get(label_of(c), 0) + 1
@@ -57,11 +77,17 @@ def map_summary(m) -> dict[str, Any]:
            "omega_range": (float(omegas.min()), float(omegas.max())),
            "value_range": (float(values.min()), float(values.max())),
            "counts": counts, "n_rich": int(rich.sum()),
-           "n_unresolved": int(np.isin(codes, list(UNRESOLVED_CODES)).sum()),
+           "n_unresolved": int(unresolved.sum()),
+           "n_unresolved_rows": int(bad_rows.sum()),
+           "unresolved_omegas": ((float(omegas[bad_rows].min()), float(omegas[bad_rows].max()))
+                                 if bad_rows.any() else None),
+           "n_rich_in_unresolved_rows": int((rich_all & bad_rows[:, None]).sum()),
            "n_unbounded": int((codes == MOTION_CODES["unbounded"]).sum())}
-    if np.isfinite(lam).any():
-        i, j = np.unravel_index(np.nanargmax(lam), lam.shape)
+    resolved_lam = np.where(bad_rows[:, None], np.nan, lam)
+    if np.isfinite(resolved_lam).any():
+        i, j = np.unravel_index(np.nanargmax(resolved_lam), lam.shape)
         out["lyap_max"] = (float(lam[i, j]), float(omegas[i]), float(values[j]))
+    out["transient_periods"] = transient
     if np.isfinite(m.attrs.get("kernel_seconds", np.nan)):
         out["kernel_seconds"] = float(m.attrs["kernel_seconds"])
     out["bands"] = rich_bands(omegas, values, rich)
@@ -105,13 +131,23 @@ def map_md(s: dict[str, Any], figure: str | None) -> str:
     lines.append(table(["motion", "cells", "share"],
                        [[k, s["counts"][k], pct(s["counts"][k], s["n"])] for k in order]))
     lines.append("")
+    if s["n_unresolved_rows"]:
+        lo, hi = s["unresolved_omegas"]
+        lines.append(f"**{s['n_unresolved_rows']} of {s['n_omega']} rows are unresolved** (more "
+                     f"than {pct(UNRESOLVED_ROW, 1)} of their cells transient, undecided or not "
+                     f"settled after {num(s['transient_periods'])} transient periods), at ω "
+                     f"from {num(lo)} to {num(hi)}: there the transient outlasts the run, and "
+                     f"their {s['n_rich_in_unresolved_rows']} cells labelled rich are not "
+                     f"counted below.")
+        lines.append("")
     if s["n_rich"] == 0:
-        lines.append(f"**No cell of this map shows rich motion** (period ≥ 2, quasi-periodic "
-                     f"or chaotic); {s['n_unresolved']} are transient or undecided.")
+        lines.append(f"**No cell of a resolved row shows rich motion** (period ≥ 2, "
+                     f"quasi-periodic or chaotic); {s['n_unresolved']} cells in all are "
+                     f"unresolved.")
     else:
-        lines.append(f"**{s['n_rich']} of {s['n']} cells ({pct(s['n_rich'], s['n'])}) show "
-                     f"rich motion**; {s['n_unresolved']} are transient or undecided. Where "
-                     f"they lie (runs of ω rows with rich cells):")
+        lines.append(f"**{s['n_rich']} of {s['n']} cells ({pct(s['n_rich'], s['n'])}) in "
+                     f"resolved rows show rich motion**; {s['n_unresolved']} cells in all are "
+                     f"transient or undecided. Where they lie (runs of ω rows with rich cells):")
         lines.append("")
         lines.append(table(["ω from", "ω to", "rows", f"{p} from", f"{p} to", "rich cells"],
                            [[num(b["omega"][0]), num(b["omega"][1]), b["rows"],
@@ -120,7 +156,8 @@ def map_md(s: dict[str, Any], figure: str | None) -> str:
     if "lyap_max" in s:
         lam, w, v = s["lyap_max"]
         lines.append("")
-        lines.append(f"Largest Lyapunov exponent on the map: {num(lam, 3)} per forcing period, "
+        lines.append(f"Largest Lyapunov exponent in the resolved rows: {num(lam, 3)} per "
+                     f"forcing period, "
                      f"at ω = {num(w)}, {p} = {num(v)}.")
     lines.append("")
     lines.append(f"At the paper's excitation frequencies (ω in [{PAPER_OMEGAS[0]}, "
