@@ -99,9 +99,11 @@ def test_map_summary_finds_the_rich_band(rows):
 def test_a_row_whose_transient_has_not_died_out_is_unresolved(rows):
     from cvbvs.report.dynamics import map_summary
 
-    m = regime_map(rows)
-    m["lyapunov_per_period"][2] = -0.1  # x 20 transient periods: e^-2 of it left
-    s = map_summary(m)
+    # the slowest linear mode decays at 0.01 per tau: over 20 transient periods of omega = 4
+    # (31 tau) that is 0.3 e-folds; at omega = 1 and 2 the synthetic rows are left alone
+    record = {"linearisation": [{"max_real": -0.01, "omegas": [
+        {"omega": 4.0, "omega_tau": 4.0}]}]}
+    s = map_summary(regime_map(rows), record)
     assert s["n_unresolved_rows"] == 1 and s["unresolved_omegas"] == (4.0, 4.0)
     assert s["n_rich"] == 3 and s["n_rich_in_unresolved_rows"] == 6
 

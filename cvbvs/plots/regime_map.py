@@ -86,7 +86,7 @@ def regime_map_figure(ds, title: bool = True):
     if title:
         info = st.study_info(ds)
         fig.suptitle(f"{info.get('name', '')}: profile {info.get('profile', '')}, "
-                     f"{x.size} x {w.size} values", fontsize=8)
+                     f"{w.size} omegas x {x.size} values of {p}", fontsize=8)
     fig.cvbvs_source = f"cvbvs regime map {st.study_info(ds).get('name', '?')} " \
                        f"commit={ds.attrs.get('git_commit', '?')}"
     return fig

@@ -88,7 +88,7 @@ def dynamics_fragments(data: fr.BookData) -> dict[str, str]:
     """The chapter "Where the dynamics live": maps, continuations, the verdict."""
     summaries, maps = [], []
     for name, path in data.maps.items():
-        summary = dyn.map_summary(dyn.load_map(path))
+        summary = dyn.map_summary(dyn.load_map(path), data.params["studies"].get(name))
         summary["name"] = name
         summaries.append(summary)
         drawn = (data.results / "figures" / "maps" / f"{name}.png").is_file()

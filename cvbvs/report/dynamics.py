@@ -8,11 +8,11 @@ A cell is *rich* when its motion is period-k with k >= 2, quasi-periodic or chao
 row*: its transients outlast the run, so its other labels are not trusted either; rich cells
 are counted only in resolved rows, and those of unresolved rows are reported apart.
 
-A cell also counts as unresolved when its largest Lyapunov exponent says the transient had
-not died out: for an attracting periodic orbit the largest exponent is the decay rate of the
-slowest transient, so lambda < 0 with |lambda| x transient periods < :data:`SETTLED_EFOLDS`
-leaves more than e^-10 of the initial transient in the record.  (At high omega a forcing
-period is short beside the decay time of the lightly damped beam modes.)
+A row is also unresolved when the transient cannot have died out: when the slowest mode of
+the system linearised at the static equilibrium (decay rate |max Re lambda| per unit tau, from
+the book's parameters.json) decays by fewer than :data:`SETTLED_EFOLDS` e-folds over the
+transient periods at that omega.  At high omega a forcing period is short beside the decay
+time of the lightly damped beam modes, so a fixed number of periods settles less and less.
 """
 
 from __future__ import annotations
@@ -51,9 +51,23 @@ def label_of(code: int) -> str:
     return f"period-{code}" if 0 < code < 100 else names.get(int(code), "undecided")
 
 
-def map_summary(m) -> dict[str, Any]:
+def settling_efolds(record: dict, transient_periods: float) -> dict[float, float]:
+    """omega -> e-folds of decay of the slowest linear mode over the transient periods, from
+    a study's parameters.json record (the least damped of its sampled values)."""
+    out: dict[float, float] = {}
+    for sample in record.get("linearisation", []):
+        rate = -float(sample["max_real"])
+        for per in sample["omegas"]:
+            period_tau = 2 * np.pi / float(per["omega_tau"])
+            e = rate * transient_periods * period_tau
+            out[float(per["omega"])] = min(out.get(float(per["omega"]), np.inf), e)
+    return out
+
+
+def map_summary(m, record: dict | None = None) -> dict[str, Any]:
     """Counts, the rich cells' extent, the largest Lyapunov exponent, and rows with rich
-    motion inside the paper's parameter range and omegas."""
+    motion inside the paper's parameter range and omegas.  ``record``: the study's entry of
+    parameters.json (for the settling of each row)."""
     p = m.attrs["parameter"]
     codes = np.asarray(m["motion"].values).astype(int)
     lam = np.asarray(m["lyapunov_per_period"].values, dtype=float)
@@ -62,10 +76,10 @@ def map_summary(m) -> dict[str, Any]:
         transient = float(json.loads(m.attrs.get("settings", "{}"))["transient_periods"])
     except (KeyError, TypeError, ValueError):
         transient = np.inf
-    with np.errstate(invalid="ignore"):
-        unsettled = (lam < 0) & (lam * transient > -SETTLED_EFOLDS)
-    unresolved = np.isin(codes, list(UNRESOLVED_CODES)) | unsettled
-    bad_rows = unresolved.mean(axis=1) > UNRESOLVED_ROW
+    unresolved = np.isin(codes, list(UNRESOLVED_CODES))
+    efolds = settling_efolds(record or {}, transient)
+    unsettled = np.array([efolds.get(float(w), np.inf) < SETTLED_EFOLDS for w in omegas])
+    bad_rows = (unresolved.mean(axis=1) > UNRESOLVED_ROW) | unsettled
     rich_all = rich_mask(codes)
     rich = rich_all & ~bad_rows[:, None]
     counts: dict[str, int] = {}
@@ -88,6 +102,7 @@ def map_summary(m) -> dict[str, Any]:
         i, j = np.unravel_index(np.nanargmax(resolved_lam), lam.shape)
         out["lyap_max"] = (float(lam[i, j]), float(omegas[i]), float(values[j]))
     out["transient_periods"] = transient
+    out["n_unsettled_rows"] = int(unsettled.sum())
     if np.isfinite(m.attrs.get("kernel_seconds", np.nan)):
         out["kernel_seconds"] = float(m.attrs["kernel_seconds"])
     out["bands"] = rich_bands(omegas, values, rich)
@@ -134,8 +149,9 @@ def map_md(s: dict[str, Any], figure: str | None) -> str:
     if s["n_unresolved_rows"]:
         lo, hi = s["unresolved_omegas"]
         lines.append(f"**{s['n_unresolved_rows']} of {s['n_omega']} rows are unresolved** (more "
-                     f"than {pct(UNRESOLVED_ROW, 1)} of their cells transient, undecided or not "
-                     f"settled after {num(s['transient_periods'])} transient periods), at ω "
+                     f"than {pct(UNRESOLVED_ROW, 1)} of their cells transient or undecided, or the "
+                     f"slowest linear mode decayed by fewer than {num(SETTLED_EFOLDS)} e-folds "
+                     f"over the {num(s['transient_periods'])} transient periods), at ω "
                      f"from {num(lo)} to {num(hi)}: there the transient outlasts the run, and "
                      f"their {s['n_rich_in_unresolved_rows']} cells labelled rich are not "
                      f"counted below.")
