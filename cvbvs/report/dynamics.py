@@ -227,7 +227,15 @@ def continuation_md(name: str, up, down, figure: bool) -> str:
                      f"{num(x[idx[0]])} to {num(x[idx[-1]])}:")
         lines.append("")
         shown = idx if idx.size <= 12 else np.concatenate([idx[:6], idx[-6:]])
-        lines.append(table([p, "up", "down"], [[num(x[i]), lu[i], ld[i]] for i in shown]))
+        pu = up["poincare_displacement"].sel(dof="yb1").values
+        pd = down["poincare_displacement"].sel(dof="yb1").values
+
+        def last(a, i):  # the last Poincare sample: which branch a periodic motion is on
+            return num(float(a[i, -1]), 3)
+
+        lines.append(table([p, "up", "down", "yb1 (up, last sample)", "yb1 (down, last sample)"],
+                           [[num(x[i]), lu[i], ld[i], last(pu, i), last(pd, i)]
+                            for i in shown]))
         if idx.size > 12:
             lines.append(f"\n({idx.size - 12} more values between these.)")
     if figure:
