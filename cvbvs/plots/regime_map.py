@@ -47,7 +47,7 @@ def _categories(ds):
 @st.styled
 def regime_map_figure(ds, title: bool = True):
     """Two panels over (parameter, omega): (a) motion type, (b) largest Lyapunov exponent per
-    forcing period (blue: contracting, red: expanding)."""
+    forcing period (blue: contracting, red: expanding; grey: the estimate did not converge)."""
     p = ds.attrs["parameter"]
     x, w = ds[p].values.astype(float), ds["omega"].values.astype(float)
     xe, we = cell_edges(x), cell_edges(w)
@@ -61,11 +61,14 @@ def regime_map_figure(ds, title: bool = True):
                    loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, title="motion", title_fontsize=7,
                    borderaxespad=0.0)
     lam = np.asarray(ds["lyapunov_per_period"].values, dtype=float)
+    if "lyapunov_converged" in ds.variables:  # an unconverged estimate is not shown
+        lam = np.where(np.asarray(ds["lyapunov_converged"].values) == 1, lam, np.nan)
     finite = lam[np.isfinite(lam)]
     span = max(float(np.max(np.abs(finite))) if finite.size else 1.0, 1e-3)
     # symmetric-log: contraction rates reach -10 per period at low omega (a long period),
     # while the sign change near 0 is what matters; linear within |lambda| < 0.05
     norm = SymLogNorm(linthresh=LINEAR_LYAPUNOV, vmin=-span, vmax=span, base=10)
+    axes[1].set_facecolor("0.75")  # masked cells: no converged estimate
     mesh = axes[1].pcolormesh(xe, we, np.ma.masked_invalid(lam), cmap="RdBu_r", norm=norm,
                               rasterized=True)
     fig.colorbar(mesh, ax=axes[1], label="largest Lyapunov exponent\nper forcing period")

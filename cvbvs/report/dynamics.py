@@ -97,7 +97,10 @@ def map_summary(m, record: dict | None = None) -> dict[str, Any]:
                                  if bad_rows.any() else None),
            "n_rich_in_unresolved_rows": int((rich_all & bad_rows[:, None]).sum()),
            "n_unbounded": int((codes == MOTION_CODES["unbounded"]).sum())}
-    resolved_lam = np.where(bad_rows[:, None], np.nan, lam)
+    converged = (np.asarray(m["lyapunov_converged"].values) == 1
+                 if "lyapunov_converged" in m.variables else np.isfinite(lam))
+    out["n_lyap_unconverged"] = int((~converged).sum())
+    resolved_lam = np.where(bad_rows[:, None] | ~converged, np.nan, lam)
     if np.isfinite(resolved_lam).any():
         i, j = np.unravel_index(np.nanargmax(resolved_lam), lam.shape)
         out["lyap_max"] = (float(lam[i, j]), float(omegas[i]), float(values[j]))
@@ -172,9 +175,13 @@ def map_md(s: dict[str, Any], figure: str | None) -> str:
     if "lyap_max" in s:
         lam, w, v = s["lyap_max"]
         lines.append("")
-        lines.append(f"Largest Lyapunov exponent in the resolved rows: {num(lam, 3)} per "
-                     f"forcing period, "
+        lines.append(f"Largest converged Lyapunov exponent in the resolved rows: "
+                     f"{num(lam, 3)} per forcing period, "
                      f"at ω = {num(w)}, {p} = {num(v)}.")
+    if s["n_lyap_unconverged"]:
+        lines.append("")
+        lines.append(f"{s['n_lyap_unconverged']} of {s['n']} Lyapunov estimates did not converge "
+                     f"over the sampled periods (grey in panel b); none of them is used.")
     lines.append("")
     lines.append(f"At the paper's excitation frequencies (ω in [{PAPER_OMEGAS[0]}, "
                  f"{PAPER_OMEGAS[1]}], {s['n_paper_rows']} rows): {s['n_rich_paper_omegas']} "
@@ -183,7 +190,7 @@ def map_md(s: dict[str, Any], figure: str | None) -> str:
         lines += ["", f"```{{figure}} /figures/maps/{figure}.png", f":name: map-{figure}",
                   f":width: 100%", "",
                   f"Regime map `{s['name']}`: (a) motion type, (b) largest Lyapunov exponent "
-                  f"per forcing period.", "```"]
+                  f"per forcing period (grey: the estimate did not converge).", "```"]
     return "\n".join(lines) + "\n"
 
 
