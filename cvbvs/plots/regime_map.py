@@ -47,7 +47,7 @@ def _categories(ds):
 @st.styled
 def regime_map_figure(ds, title: bool = True):
     """Two panels over (parameter, omega): (a) motion type, (b) largest Lyapunov exponent per
-    forcing period (blue: contracting, red: expanding; grey: the estimate did not converge)."""
+    forcing period (blue: contracting, red: expanding; grey: no estimate)."""
     p = ds.attrs["parameter"]
     x, w = ds[p].values.astype(float), ds["omega"].values.astype(float)
     xe, we = cell_edges(x), cell_edges(w)
@@ -61,14 +61,12 @@ def regime_map_figure(ds, title: bool = True):
                    loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, title="motion", title_fontsize=7,
                    borderaxespad=0.0)
     lam = np.asarray(ds["lyapunov_per_period"].values, dtype=float)
-    if "lyapunov_converged" in ds.variables:  # an unconverged estimate is not shown
-        lam = np.where(np.asarray(ds["lyapunov_converged"].values) == 1, lam, np.nan)
     finite = lam[np.isfinite(lam)]
     span = max(float(np.max(np.abs(finite))) if finite.size else 1.0, 1e-3)
     # symmetric-log: contraction rates reach -10 per period at low omega (a long period),
     # while the sign change near 0 is what matters; linear within |lambda| < 0.05
     norm = SymLogNorm(linthresh=LINEAR_LYAPUNOV, vmin=-span, vmax=span, base=10)
-    axes[1].set_facecolor("0.75")  # masked cells: no converged estimate
+    axes[1].set_facecolor("0.75")  # cells without an estimate
     mesh = axes[1].pcolormesh(xe, we, np.ma.masked_invalid(lam), cmap="RdBu_r", norm=norm,
                               rasterized=True)
     fig.colorbar(mesh, ax=axes[1], label="largest Lyapunov exponent\nper forcing period")
@@ -81,7 +79,6 @@ def regime_map_figure(ds, title: bool = True):
         st.panel_letter(ax, f"({letter})")
     if _is_log(x):
         axes[1].set_xscale("log")
-        axes[1].xaxis.set_major_formatter(ScalarFormatter())
     else:
         st.scale_axis(axes[1].xaxis, st.PARAMETER_EXPONENT.get(p, st.exponent_for(x)))
     k = st.PARAMETER_EXPONENT.get(p, st.exponent_for(x)) if not _is_log(x) else 0

@@ -100,10 +100,11 @@ def map_summary(m, record: dict | None = None) -> dict[str, Any]:
     converged = (np.asarray(m["lyapunov_converged"].values) == 1
                  if "lyapunov_converged" in m.variables else np.isfinite(lam))
     out["n_lyap_unconverged"] = int((~converged).sum())
-    resolved_lam = np.where(bad_rows[:, None] | ~converged, np.nan, lam)
+    resolved_lam = np.where(bad_rows[:, None], np.nan, lam)
     if np.isfinite(resolved_lam).any():
         i, j = np.unravel_index(np.nanargmax(resolved_lam), lam.shape)
-        out["lyap_max"] = (float(lam[i, j]), float(omegas[i]), float(values[j]))
+        out["lyap_max"] = (float(lam[i, j]), float(omegas[i]), float(values[j]),
+                           label_of(int(codes[i, j])), bool(converged[i, j]))
     out["transient_periods"] = transient
     out["n_unsettled_rows"] = int(unsettled.sum())
     if np.isfinite(m.attrs.get("kernel_seconds", np.nan)):
@@ -173,15 +174,19 @@ def map_md(s: dict[str, Any], figure: str | None) -> str:
                              num(b["value"][0]), num(b["value"][1]), b["cells"]]
                             for b in s["bands"]]))
     if "lyap_max" in s:
-        lam, w, v = s["lyap_max"]
+        lam, w, v, label, converged = s["lyap_max"]
         lines.append("")
-        lines.append(f"Largest converged Lyapunov exponent in the resolved rows: "
-                     f"{num(lam, 3)} per forcing period, "
-                     f"at ω = {num(w)}, {p} = {num(v)}.")
+        lines.append(f"Largest Lyapunov exponent in the resolved rows: {num(lam, 3)} per "
+                     f"forcing period, at ω = {num(w)}, {p} = {num(v)} ({label}; the estimate "
+                     f"{'converged' if converged else 'did not converge'}).")
     if s["n_lyap_unconverged"]:
         lines.append("")
-        lines.append(f"{s['n_lyap_unconverged']} of {s['n']} Lyapunov estimates did not converge "
-                     f"over the sampled periods (grey in panel b); none of them is used.")
+        lines.append(f"{s['n_lyap_unconverged']} of {s['n']} Lyapunov estimates did not settle "
+                     f"over the sampled periods (drift over the last half above 0.01 + 0.05 |λ| "
+                     f"per period). A period-k label rests on the Poincaré samples alone "
+                     f"(`cvbvs.analysis.classify`), so a positive estimate at a period-1 cell "
+                     f"is such a finite-time effect; for the other motions the estimate decides "
+                     f"between chaotic and quasi-periodic.")
     lines.append("")
     lines.append(f"At the paper's excitation frequencies (ω in [{PAPER_OMEGAS[0]}, "
                  f"{PAPER_OMEGAS[1]}], {s['n_paper_rows']} rows): {s['n_rich_paper_omegas']} "
@@ -190,7 +195,7 @@ def map_md(s: dict[str, Any], figure: str | None) -> str:
         lines += ["", f"```{{figure}} /figures/maps/{figure}.png", f":name: map-{figure}",
                   f":width: 100%", "",
                   f"Regime map `{s['name']}`: (a) motion type, (b) largest Lyapunov exponent "
-                  f"per forcing period (grey: the estimate did not converge).", "```"]
+                  f"per forcing period.", "```"]
     return "\n".join(lines) + "\n"
 
 
