@@ -242,6 +242,34 @@ studies:
     settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120}
     batch: 50
     map: true
+  # The third condition, and the first two together: the vehicle's mass with no linear
+  # foundation and no static loads; a soft linear foundation under a light vehicle with the
+  # static loads as printed.
+  map-diag-mu:
+    description: >-
+      Diagnostic profile, omega x mu (the vehicle's mass: 1.6e-2 is the light-beam reading,
+      1.6 Table 1's), on the band omega <= 5 that 1000 transient periods resolve
+    profile: diagnostic
+    parameter: mu
+    grid: {from: 1.6e-2, to: 1.6, num: 40, spacing: log}
+    omegas: {from: 0.5, to: 5.0, num: 25, spacing: log}
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120}
+    batch: 40
+    map: true
+  map-light-beam-kbL:
+    description: >-
+      Light-beam profile, omega x kbL from 1 to 1e5 with the static loads as printed:
+      conditions (1) and (3) without (2)
+    profile: light-beam
+    parameter: kbL
+    grid: {from: 1.0, to: 1.0e+5, num: 40, spacing: log}
+    # from omega = 1: at 0.5 and kbL = 1 the stability check asks for 1652 steps per period
+    omegas: {from: 1.0, to: 50.0, num: 25, spacing: log}
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {sampled_periods: 120, dense_periods: 120, steps_per_period: 1024}
+    batch: 40
+    map: true
   cont-kbN:
     description: The paper's kbN sweep at omega = 1.95, literal profile, by continuation up and down
     profile: literal
