@@ -119,3 +119,12 @@ def test_hysteresis_is_where_the_sweeps_reach_different_attractors():
     shifted["poincare_displacement"][0] = shifted["poincare_displacement"][0] * 1.5
     assert hysteresis(up, shifted).tolist()[0] is True
     assert not hysteresis(up, up).any()
+
+
+def test_maps_table_puts_each_map_on_one_row(rows):
+    from cvbvs.report.dynamics import map_summary, maps_table_md
+
+    s = map_summary(regime_map(rows))
+    s["name"] = "m"
+    line = maps_table_md([s]).splitlines()[2]
+    assert line.startswith("| `m` |") and "| 3 of 3 | 9 |" in line and "fp 0.01 … 0.05" in line

@@ -102,6 +102,7 @@ def dynamics_fragments(data: fr.BookData) -> dict[str, str]:
             conts.append(dyn.continuation_md(name, up[w], down[w], drawn and i == 0))
     return {
         "dynamics_maps.md": "\n".join(maps) or "No regime map was configured.\n",
+        "dynamics_maps_table.md": dyn.maps_table_md(summaries) if summaries else "",
         "dynamics_continuation.md": "\n".join(conts) or "No continuation was configured.\n",
         "dynamics_verdict.md": dyn.verdict_md(summaries),
     }

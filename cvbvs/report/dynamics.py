@@ -134,6 +134,27 @@ def rich_bands(omegas, values, rich) -> list[dict[str, Any]]:
     return bands
 
 
+def maps_table_md(summaries: list[dict[str, Any]]) -> str:
+    """One row per map: what it varies, how much of it is resolved, and where its rich cells
+    lie -- the maps side by side."""
+    rows = []
+    for s in summaries:
+        p = s["parameter"]
+        if s["bands"]:
+            w = f"{num(s['bands'][0]['omega'][0])} … {num(s['bands'][-1]['omega'][1])}"
+            lo = min(b["value"][0] for b in s["bands"])
+            hi = max(b["value"][1] for b in s["bands"])
+            v = f"{p} {num(lo)} … {num(hi)}"
+        else:
+            w = v = "–"
+        resolved = s["n_omega"] - s["n_unresolved_rows"]
+        rows.append([f"`{s['name']}`", f"`{s['profile']}`",
+                     f"{p} {num(s['value_range'][0])} … {num(s['value_range'][1])}",
+                     f"{resolved} of {s['n_omega']}", s["n_rich"], w, v])
+    return table(["map", "profile", "swept", "resolved rows", "rich cells",
+                  "ω of rich cells", "range of rich cells"], rows) + "\n"
+
+
 def map_md(s: dict[str, Any], figure: str | None) -> str:
     p = s["parameter"]
     lines = [f"### Map `{s['name']}`: ω × {p}, profile `{s['profile']}`", ""]
