@@ -94,6 +94,22 @@ def samples(system: System, spp: int, periods: int, method: str = "etdrk4",
     return out, res.status, res.wall_time
 
 
+def kernel_chunk(system: System, spp: int, method: str, steps: int):
+    """A callable running ~``steps`` kernel steps and returning microseconds per step (NaN
+    if the run was unbounded).  One warm-up call, not counted, loads the kernel."""
+    periods = max(1, int(round(steps / spp)))
+    st = RunSettings(transient_periods=periods, sampled_periods=1, steps_per_period=spp,
+                     dense_per_period=1, dense_periods=0, method=method)
+    z0 = static_state(system)
+    run(system, RunSettings(transient_periods=0, sampled_periods=1, steps_per_period=spp,
+                            dense_per_period=1, dense_periods=0, method=method), z0=z0)
+
+    def chunk():
+        res = run(system, st, z0=z0)
+        return res.wall_time / res.steps * 1e6 if res.status == "ok" else float("nan")
+    return chunk
+
+
 def time_per_step(system: System, spp: int, method: str, steps: int, repeats: int):
     """Kernel microseconds per step: (min, median) over ``repeats`` runs of ~``steps`` steps."""
     return time_interleaved([(system, spp, method)], steps, repeats)[0]
@@ -107,21 +123,11 @@ def time_interleaved(configs, steps: int, repeats: int):
     of each (not counted) excludes compilation / cache loading.  An unstable configuration
     gives (nan, nan).
     """
-    prepared = []
-    for system, spp, method in configs:
-        periods = max(1, int(round(steps / spp)))
-        st = RunSettings(transient_periods=periods, sampled_periods=1, steps_per_period=spp,
-                         dense_per_period=1, dense_periods=0, method=method)
-        z0 = static_state(system)
-        run(system, RunSettings(transient_periods=0, sampled_periods=1, steps_per_period=spp,
-                                dense_per_period=1, dense_periods=0, method=method), z0=z0)
-        prepared.append((system, st, z0))
+    chunks = [kernel_chunk(system, spp, method, steps) for system, spp, method in configs]
     times = [[] for _ in configs]
     for _ in range(repeats):
-        for k, (system, st, z0) in enumerate(prepared):
-            res = run(system, st, z0=z0)
-            times[k].append(res.wall_time / res.steps * 1e6 if res.status == "ok"
-                            else float("nan"))
+        for k, chunk in enumerate(chunks):
+            times[k].append(chunk())
     return [(min(t), statistics.median(t)) if all(np.isfinite(t)) else
             (float("nan"), float("nan")) for t in times]
 

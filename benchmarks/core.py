@@ -68,8 +68,8 @@ from numba import njit
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from _common import (  # noqa: E402
-    Timeout, analytic_jacobian, build_system, check_jacobian, kernel_info, numba_rhs,
-    rel_error, samples, scipy_samples, static_state, time_interleaved,
+    Timeout, analytic_jacobian, build_system, check_jacobian, kernel_chunk, kernel_info,
+    numba_rhs, rel_error, samples, scipy_samples, static_state, time_interleaved,
 )
 from cvbvs.simulate import DEFAULT_STEPS_PER_PERIOD, RunSettings, run  # noqa: E402
 
@@ -249,21 +249,6 @@ def reference_loops(n: int, target_s: float) -> dict:
         return 2 * xp.size * iters_p / (time.perf_counter() - t) / 1e9
     out["R2 peak madd"] = peak_chunk
     return out
-
-
-def kernel_chunk(system, spp: int, method: str, steps: int):
-    """A callable running ~``steps`` kernel steps and returning microseconds per step."""
-    periods = max(1, int(round(steps / spp)))
-    st = RunSettings(transient_periods=periods, sampled_periods=1, steps_per_period=spp,
-                     dense_per_period=1, dense_periods=0, method=method)
-    z0 = static_state(system)
-    run(system, RunSettings(transient_periods=0, sampled_periods=1, steps_per_period=spp,
-                            dense_per_period=1, dense_periods=0, method=method), z0=z0)
-
-    def chunk():
-        res = run(system, st, z0=z0)
-        return res.wall_time / res.steps * 1e6
-    return chunk
 
 
 def part_a(quick: bool) -> dict:
