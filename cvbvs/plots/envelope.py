@@ -55,16 +55,22 @@ def _static_modes(ds, index, n):
 def beam_displacement(ds, index: int, x: np.ndarray, about: str = "total") -> np.ndarray:
     """y_b(x, tau), shape (time, x).  ``about``: ``total`` (as recorded), ``static`` (minus
     the static equilibrium shape), ``mean`` (minus the time mean at each x)."""
-    q = modal_record(ds, index)
+    q = _modal_about(ds, index, about)
     n = q.shape[1]
-    if about == "static":
-        q = q - _static_modes(ds, index, n)[None, :]
-    elif about == "mean":
-        q = q - q.mean(axis=0, keepdims=True)
-    elif about != "total":
-        raise ValueError(f"about must be one of {ABOUT}")
     phi = np.sin(np.pi * np.outer(np.arange(1, n + 1), np.asarray(x, dtype=float)))
     return q @ phi
+
+
+def _modal_about(ds, index: int, about: str) -> np.ndarray:
+    """The modal record of value ``index`` (time, mode), measured from what ``about`` says."""
+    q = modal_record(ds, index)
+    if about == "static":
+        return q - _static_modes(ds, index, q.shape[1])[None, :]
+    if about == "mean":
+        return q - q.mean(axis=0, keepdims=True)
+    if about != "total":
+        raise ValueError(f"about must be one of {ABOUT}")
+    return q
 
 
 def envelope_of(ds, index: int, nx: int = 401, about: str = "total") -> dict:
@@ -85,13 +91,8 @@ def _refine(ds, index, x, j, about, value):
     lo, hi = x[max(j - 1, 0)], x[min(j + 1, x.size - 1)]
     if hi <= lo:
         return float(x[j]), float(value)
-    q = modal_record(ds, index)
-    n = q.shape[1]
-    if about == "static":
-        q = q - _static_modes(ds, index, n)[None, :]
-    elif about == "mean":
-        q = q - q.mean(axis=0, keepdims=True)
-    r = np.arange(1, n + 1)
+    q = _modal_about(ds, index, about)
+    r = np.arange(1, q.shape[1] + 1)
 
     def neg(xx):
         return -np.abs(q @ np.sin(np.pi * r * xx)).max()
