@@ -1,7 +1,7 @@
 """Shared helpers of the cvbvs benchmarks (imported by integrators.py and core.py).
 
 Everything here goes through the package's public pieces: ``load_profile``, ``coefficients``,
-``assemble`` / :class:`cvbvs.model.System`, ``static_equilibrium`` and ``cvbvs.simulate.run``
+``assemble`` / :class:`cvbvs.model.system.System`, ``static_equilibrium`` and ``cvbvs.solve.simulate.run``
 with :class:`RunSettings`.  Kernel time is ``Result.wall_time`` (the time spent inside the
 integration kernel, set-up such as the matrix exponentials excluded); every timing is repeated
 and the minimum (and median) is reported, because the machine is shared and noisy.
@@ -19,11 +19,11 @@ import numpy as np
 from numba import njit
 from scipy.integrate import solve_ivp
 
-from cvbvs.dimensionless import coefficients
-from cvbvs.kernels import _linear_derivative, _load_and_cubic
-from cvbvs.model import System, assemble, static_equilibrium
-from cvbvs.profile import load_profile
-from cvbvs.simulate import RunSettings, run
+from cvbvs.model.dimensionless import coefficients
+from cvbvs.solve.kernels import _linear_derivative, _load_and_cubic
+from cvbvs.model.system import System, assemble, static_equilibrium
+from cvbvs.model.profile import load_profile
+from cvbvs.solve.simulate import RunSettings, run
 
 #: The three profiles and their forcing.  literal / light-beam: omega = 1.95 in units of the
 #: bending frequency scale Omega (the profiles' default omega_unit); diagnostic: its own
@@ -50,15 +50,13 @@ def kernel_info() -> str:
     """Which integration kernel cvbvs uses (AOT build or numba JIT), and the source state."""
     parts = []
     try:
-        from cvbvs import integrate
-
+        from cvbvs.solve import integrate
         if hasattr(integrate, "kernel"):
             parts.append(f"kernel={integrate.kernel()[1]}")
     except Exception as exc:  # pragma: no cover - informational only
         parts.append(f"kernel=? ({exc})")
     try:
-        from cvbvs import aot
-
+        from cvbvs.solve import aot
         parts.append(f"kernel_source_hash={aot.source_hash()}")
     except Exception:
         pass

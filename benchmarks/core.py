@@ -6,7 +6,7 @@ cost against the number of modes.
     (``Result.wall_time``) of runs of 5e5 steps, 9 rounds, minimum and median; a warm-up call
     excludes compilation / cache loading.  The floating-point work of one step is counted from
     the kernel's loops: the number of force evaluations and of (2m x 2m) / (2m x m)
-    matrix-vector products is read from the kernel source (cvbvs.kernels.integrate_steps, the
+    matrix-vector products is read from the kernel source (cvbvs.solve.kernels.integrate_steps, the
     plain step without the optional tangent propagation), each product a x b costing 2ab + 2a
     flops as written (``acc += M[a, b] x[b]``, then ``out[a] += scale * acc``), the force
     routine 4n + 2m + 22 + 4 nnz flops plus one sin (nnz = entries of the sparse cubic tensor).
@@ -22,7 +22,7 @@ cost against the number of modes.
     profile (omega = 1.95) and the diagnostic profile.  cvbvs: the steps per period are doubled
     from 128 until the Poincare samples (states at the 200 sampled period ends) change by less
     than 1e-8 relative to each displacement coordinate's oscillation range; that spp is timed
-    end to end (``cvbvs.simulate.run``, set-up included, minimum of 7).  scipy: every
+    end to end (``cvbvs.solve.simulate.run``, set-up included, minimum of 7).  scipy: every
     solve_ivp method (LSODA with the analytic Jacobian and with its internal finite-difference
     one, DOP853, RK45, BDF and Radau with the analytic Jacobian) on ``System.rhs``, rtol scanned
     by decades and half a decade (atol = rtol x each coordinate's oscillation range), a
@@ -71,7 +71,7 @@ from _common import (  # noqa: E402
     Timeout, analytic_jacobian, build_system, check_jacobian, kernel_chunk, kernel_info,
     numba_rhs, rel_error, samples, scipy_samples, static_state, time_interleaved,
 )
-from cvbvs.simulate import DEFAULT_STEPS_PER_PERIOD, RunSettings, run  # noqa: E402
+from cvbvs.solve.simulate import DEFAULT_STEPS_PER_PERIOD, RunSettings, run  # noqa: E402
 
 TOL = 1e-8
 
@@ -87,9 +87,9 @@ def kernel_structure() -> dict:
                 "source": "assumed (kernel source not inspectable)"}
     try:
         try:
-            from cvbvs import kernels as mod
+            from cvbvs.solve import kernels as mod
         except ImportError:
-            from cvbvs import integrate as mod
+            from cvbvs.solve import integrate as mod
         src = inspect.getsource(mod.integrate_steps)
         mt = re.search(r"\n(\s*)if method == 0", src)
         indent = mt.group(1)

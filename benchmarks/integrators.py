@@ -55,7 +55,7 @@ from _common import (  # noqa: E402
     Timeout, build_system, fmt_sci, kernel_info, rel_error, samples, scipy_samples, static_state,
     time_interleaved, worst_coordinate,
 )
-from cvbvs.simulate import RunSettings, run  # noqa: E402
+from cvbvs.solve.simulate import RunSettings, run  # noqa: E402
 
 TOLERANCES = (1e-8, 1e-6)
 

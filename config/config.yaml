@@ -13,7 +13,7 @@ kernel: aot
 # Every study below is still validated; an unknown name is an error.  Absent: all studies.
 # only: [kbN]
 
-# Run settings of every point (cvbvs.simulate.RunSettings); a study may override them.
+# Run settings of every point (cvbvs.solve.simulate.RunSettings); a study may override them.
 settings:
   # The literal profile's slowest mode decays by a factor e^-1.5 (omega = 3.15) to e^-4.8
   # (omega = 1.07) per forcing period (its largest Lyapunov exponent), so after 200 periods a
@@ -178,7 +178,7 @@ studies:
     fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
     # A soft linear foundation lets the static load push the beam far into the cubic
     # foundation, whose tangent stiffness ETDRK4 treats explicitly: at omega = 0.5 and
-    # kbL = 1 the step-stability check (cvbvs.stability) asks for 998 steps per period.
+    # kbL = 1 the step-stability check (cvbvs.solve.stability) asks for 998 steps per period.
     settings: {sampled_periods: 120, dense_periods: 120, steps_per_period: 1024}
     batch: 60
     map: true

@@ -64,41 +64,31 @@ def _progress_printer(enabled: bool):
 
 
 def cmd_point(args) -> int:
-    import json
+    from .model.profile import ProfileError
+    from .pipeline.jobs import PointJob
+    from .solve.simulate import split_arguments
 
-    from .profile import ProfileError
-    from .simulate import simulate
-
-    kwargs = {}
-    profile = args.profile
-    if args.job:
-        job = json.loads(args.job)
-        profile = job.get("profile", profile)
-        if job.get("options"):
-            from .profile import load_profile
-
-            profile = load_profile(profile).replace(options=job["options"])
-        kwargs.update(job.get("overrides", {}))
-        kwargs.update(job.get("settings", {}))
-    kwargs.update(_parse_sets(args.set))
-    settings = {
+    job = PointJob.from_json(args.job) if args.job else PointJob(profile=args.profile)
+    flags = {
         "transient_periods": args.transient, "sampled_periods": args.sampled,
         "steps_per_period": args.steps_per_period, "dense_per_period": args.dense_per_period,
         "method": args.method,
     }
-    kwargs.update({k: v for k, v in settings.items() if v is not None})
     try:
-        result = simulate(profile, progress=_progress_printer(not args.quiet), **kwargs)
+        overrides, settings = split_arguments(_parse_sets(args.set))  # --set wins
+        job = job.updated(overrides, {**settings,
+                                      **{k: v for k, v in flags.items() if v is not None}})
+        result = job.run(progress=_progress_printer(not args.quiet))
     except ProfileError as err:
         print(f"cvbvs point: {err}", file=sys.stderr)
         return 2
     if str(args.output).endswith(".npz"):
         # the light per-value format of a sweep: numpy only, no xarray/netCDF4 import
-        from .pointfile import write_point_npz
+        from .pipeline.pointfile import write_point_npz
 
-        path = write_point_npz(result, args.output, spec=args.job or "")
+        path = write_point_npz(result, args.output, job=args.job or "")
     else:
-        from .dataset import point_dataset, write_netcdf
+        from .pipeline.dataset import point_dataset, write_netcdf
 
         path = write_netcdf(point_dataset(result), args.output)
     if not args.quiet:
@@ -111,31 +101,19 @@ def cmd_point(args) -> int:
 
 def cmd_batch(args) -> int:
     """A batch of points (a sweep job): one light .npz per point in the output directory."""
-    import json
     from pathlib import Path
 
-    from .pointfile import write_point_npz
-    from .profile import ProfileError, load_profile
-    from .sweep import sweep
+    from .model.profile import ProfileError
+    from .pipeline.jobs import BatchJob
+    from .pipeline.pointfile import write_point_npz
 
-    job = json.loads(args.job)
+    out = Path(args.output)
+    out.mkdir(parents=True, exist_ok=True)
     try:
-        profile = load_profile(job["profile"])
-        if job.get("options"):
-            profile = profile.replace(options=job["options"])
-        points = job["points"]
-        results = sweep(profile, [p["overrides"] for p in points],
-                        continuation=job.get("continuation", False), **job.get("settings", {}))
-        out = Path(args.output)
-        out.mkdir(parents=True, exist_ok=True)
-        for point, result in zip(points, results):
-            # the spec a job of its own would have: the provenance of the value
-            spec = {k: v for k, v in job.items() if k not in ("points", "continuation")}
-            spec["overrides"] = point["overrides"]
-            write_point_npz(result, out / f"{point['key']}.npz",
-                            spec=json.dumps(spec, sort_keys=True))
+        for key, point_job, result in BatchJob.from_json(args.job).run():
+            write_point_npz(result, out / f"{key}.npz", job=point_job.to_json())
             if not args.quiet:
-                print(f"{point['key']}: {result.status} ({result.wall_time:.2f} s)")
+                print(f"{key}: {result.status} ({result.wall_time:.2f} s)")
     except ProfileError as err:
         print(f"cvbvs batch: {err}", file=sys.stderr)
         return 2
@@ -143,10 +121,10 @@ def cmd_batch(args) -> int:
 
 
 def cmd_profile(args) -> int:
-    from .dimensionless import report
-    from .model import assemble, linearise
-    from .dimensionless import coefficients
-    from .profile import ProfileError, builtin_profiles, describe_fields, load_profile
+    from .model.dimensionless import report
+    from .model.system import assemble, linearise
+    from .model.dimensionless import coefficients
+    from .model.profile import ProfileError, builtin_profiles, describe_fields, load_profile
 
     if args.action == "list":
         print("\n".join(builtin_profiles()))

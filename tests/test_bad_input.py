@@ -44,7 +44,7 @@ def _top(**changes):
 def _profile(section, **changes):
     """A user profile (the literal one with ``changes`` in ``section``) used by study kbN."""
     def write(work: Path):
-        from cvbvs.profile import load_profile
+        from cvbvs.model.profile import load_profile
 
         data = load_profile("literal").to_dict()
         data[section].update(changes)
@@ -61,7 +61,7 @@ CASES = {
     "unknown-study-key": (_study("kbN", colour="red"), None,
                           "studies.kbN.colour: unknown key",
                           "allowed: ['batch', 'continuation', 'description', "),
-    "unknown-settings-key": (_settings(speed=1), None, "studies.kbN.settings.speed",
+    "unknown-settings-key": (_settings(speed=1), None, "settings.speed: unknown run setting",
                              "allowed: ['transient_periods', "),
     "unknown-study-in-only": (_top(only=["kbN", "kbM"]), None, "only[1]: unknown study 'kbM'",
                               "one of ['kbN', 'fp', 'dx', 'convergence']"),
@@ -74,34 +74,34 @@ CASES = {
     "unknown-parameter": (_study("kbN", parameter="speed"), None, "studies.kbN.parameter",
                           "must be one of ['kbN', 'kbL', 'mu', "),
     "unknown-kernel": (_top(kernel="gpu"), None, "kernel", "must be one of ['aot', 'jit']"),
-    "unknown-method": (_settings(method="euler"), None, "studies.kbN.settings.method",
-                       "must be one of ('etdrk4', 'rk4')"),
+    "unknown-method": (_settings(method="euler"), None, "settings.method",
+                       "must be one of ['etdrk4', 'rk4']"),
     "unknown-option": (_study("kbN", options={"colour": "red"}), None,
                        "studies.kbN.options.colour: unknown option", "allowed: ['cubic_projection'"),
     "unknown-option-value": (_study("kbN", options={"gravity": "up"}), None,
                              "studies.kbN.options.gravity", "must be one of ['paper', 'full', 'off']"),
     "string-for-omega": (_study("kbN", omegas=[1.95, "fast"]), None, "studies.kbN.omegas[1]",
                          "expected a number > 0, got 'fast'"),
-    "string-for-fixed-mu": (_fixed("kbN", mu="heavy"), None, "studies.kbN.fixed: mu",
-                            "must be a finite number > 0, got 'heavy'"),
+    "string-for-fixed-mu": (_fixed("kbN", mu="heavy"), None, "studies.kbN.fixed.mu",
+                            "expected a number > 0, got 'heavy'"),
     "string-for-setting": (_settings(sampled_periods="many"), None,
-                           "studies.kbN.settings.sampled_periods",
-                           "must be a positive integer, got 'many'"),
+                           "settings.sampled_periods",
+                           "expected an integer >= 1, got 'many'"),
     "omega-zero": (_study("kbN", omegas=[0]), None, "studies.kbN.omegas[0]",
                    "expected a number > 0, got 0"),
-    "fixed-mass-ratio-zero": (_fixed("kbN", mu=0.0), None, "studies.kbN.fixed: mu",
-                              "must be a finite number > 0"),
-    "fixed-n-modes-zero": (_fixed("kbN", n_modes=0), None, "studies.kbN.fixed: n_modes",
-                           "must be an integer >= 1, got 0"),
-    "fixed-b-outside-unit": (_fixed("kbN", b=1.5), None, "studies.kbN.fixed: b",
-                             "must lie in [0, 1], got 1.5"),
-    "fixed-x0-negative": (_fixed("kbN", x0=-0.1), None, "studies.kbN.fixed: x0",
-                          "must lie in [0, 1], got -0.1"),
+    "fixed-mass-ratio-zero": (_fixed("kbN", mu=0.0), None, "studies.kbN.fixed.mu",
+                              "expected a number > 0, got 0.0"),
+    "fixed-n-modes-zero": (_fixed("kbN", n_modes=0), None, "studies.kbN.fixed.n_modes",
+                           "expected an integer >= 1, got 0"),
+    "fixed-b-outside-unit": (_fixed("kbN", b=1.5), None, "studies.kbN.fixed.b",
+                             "expected a number in [0, 1], got 1.5"),
+    "fixed-x0-negative": (_fixed("kbN", x0=-0.1), None, "studies.kbN.fixed.x0",
+                          "expected a number in [0, 1], got -0.1"),
     "grid-moves-b-outside-unit": (lambda c: c["studies"]["dx"]["grid"].update(first=-200),
                                   None, "studies.dx.grid: b", "must lie in [0, 1]"),
     "grid-empty": (_study("convergence", grid={"values": []}), None,
                    "studies.convergence.grid.values",
-                   "expected a non-empty list of strictly increasing numbers"),
+                   "expected a non-empty list of numbers"),
     "grid-not-increasing": (_study("convergence", grid={"values": [3, 1, 2]}), None,
                             "studies.convergence.grid.values", "must be strictly increasing"),
     "grid-last-before-first": (lambda c: c["studies"]["kbN"]["grid"].update(last=1), None,
@@ -112,7 +112,8 @@ CASES = {
                                "studies.kbN.settings.steps_per_period: at omega=1.95",
                                "128 steps per period is unstable for rk4"),
     "steps-below-accuracy-floor": (_settings(steps_per_period=8, dense_per_period=8), None,
-                                   "studies.kbN.settings.steps_per_period", "must be >= 16"),
+                                   "settings.steps_per_period",
+                                   "expected an integer >= 16"),
     "dense-not-dividing-steps": (_settings(steps_per_period=100), None,
                                  "studies.kbN.settings.dense_per_period",
                                  "must divide steps_per_period=100"),
@@ -158,7 +159,7 @@ def test_bad_input_is_rejected_before_any_job(tmp_path, case):
 
 
 def test_the_shipped_configs_load():
-    from cvbvs.studies import load_studies
+    from cvbvs.pipeline.studies import load_studies
 
     root = Path(__file__).resolve().parents[1]
     for path in ("config/config.yaml", ".test/config/config.yaml"):
@@ -166,7 +167,7 @@ def test_the_shipped_configs_load():
 
 
 def test_only_restricts_the_run_to_the_named_studies():
-    from cvbvs.studies import load_studies
+    from cvbvs.pipeline.studies import load_studies
 
     root = Path(__file__).resolve().parents[1]
     config = yaml.safe_load((root / ".test/config/config.yaml").read_text())

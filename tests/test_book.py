@@ -199,7 +199,7 @@ def fake_analysed(study: dict, omega: float, rng) -> "xarray.Dataset":
     import xarray as xr
 
     from cvbvs.analysis.classify import motion_flags
-    from cvbvs.dataset import dof_names
+    from cvbvs.pipeline.dataset import dof_names
 
     p = study["parameter"]
     x = np.asarray(study["values"], dtype=float if p != "n_modes" else int)
@@ -236,11 +236,11 @@ def full_book(tmp_path_factory) -> Path:
     import matplotlib.image as mpimg
 
     from cvbvs.analysis.tables import write_table
-    from cvbvs.dataset import format_number
+    from cvbvs.pipeline.dataset import format_number
     from cvbvs.plots.registry import PAPER_FIGURES
     from cvbvs.report import assemble
     from cvbvs.report.parameters import write_parameters
-    from cvbvs.studies import load_studies
+    from cvbvs.pipeline.studies import load_studies
 
     work = tmp_path_factory.mktemp("fullbook")
     results = work / "results"

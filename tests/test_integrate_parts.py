@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from cvbvs import aot
-from cvbvs.dimensionless import coefficients
-from cvbvs.integrate import expm, kernel, phi_functions
-from cvbvs.model import assemble
-from cvbvs.profile import load_profile
+from cvbvs.solve import aot
+from cvbvs.model.dimensionless import coefficients
+from cvbvs.solve.integrate import expm, kernel, phi_functions
+from cvbvs.model.system import assemble
+from cvbvs.model.profile import load_profile
 
 
 @pytest.mark.parametrize("profile", ["literal", "light-beam", "diagnostic"])
@@ -39,8 +39,8 @@ def test_phi_functions_against_their_series_for_a_scalar_and_a_defective_matrix(
 
 
 def test_ahead_of_time_kernel_gives_the_jit_result(tmp_path, monkeypatch):
-    from cvbvs.kernels import integrate_steps as jit_kernel
-    from cvbvs.simulate import RunSettings, run
+    from cvbvs.solve.kernels import integrate_steps as jit_kernel
+    from cvbvs.solve.simulate import RunSettings, run
 
     aot.build(tmp_path)
     module = aot.load(tmp_path)
@@ -49,7 +49,7 @@ def test_ahead_of_time_kernel_gives_the_jit_result(tmp_path, monkeypatch):
     settings = RunSettings(transient_periods=10, sampled_periods=10, steps_per_period=256)
     results = {}
     for name, fn in (("aot", module.integrate_steps), ("jit", jit_kernel)):
-        monkeypatch.setattr("cvbvs.integrate.kernel", lambda fn=fn, name=name: (fn, name))
+        monkeypatch.setattr("cvbvs.solve.integrate.kernel", lambda fn=fn, name=name: (fn, name))
         results[name] = run(s, settings).poincare
     np.testing.assert_allclose(results["aot"], results["jit"], rtol=1e-12, atol=0)
     # a build of other source is not served

@@ -69,7 +69,7 @@ def test_datasets_values_coordinates_and_attributes(project):
     assert json.loads(ds.attrs["versions"])["numpy"] == np.__version__
     assert ds.attrs["git_commit"]
     # the gathered values are those a direct simulation gives
-    from cvbvs.simulate import simulate
+    from cvbvs.solve.simulate import simulate
 
     direct = simulate("literal", **config["studies"]["kbN"]["fixed"], omega=1.95,
                       kbN=3 * 1.4725e10, **config["settings"])
@@ -140,14 +140,14 @@ def test_each_stage_reruns_from_the_code_it_depends_on(project):
     n_sims = len(list((project / "results" / "sims").rglob("*.npz")))
     after_gather = downstream(project, datasets=5, tables=3)
     pkg = project / "cvbvs"
-    with edited(pkg / "model.py"):  # the physics: everything from the simulations on
+    with edited(pkg / "model" / "system.py"):  # the physics: everything from the simulations on
         assert dry_run_counts(project) == {"core_fingerprint": 1, "simulate_value": n_sims,
                                            "gather_study": 5, **after_gather}
-    with edited(pkg / "kernels.py"):  # the integrator: recompiled, then everything
+    with edited(pkg / "solve" / "kernels.py"):  # the integrator: recompiled, then everything
         assert dry_run_counts(project) == {"compile_kernel": 1, "core_fingerprint": 1,
                                            "simulate_value": n_sims, "gather_study": 5,
                                            **after_gather}
-    with edited(pkg / "dataset.py"):  # the dataset layout: from the gathering on
+    with edited(pkg / "pipeline" / "dataset.py"):  # the dataset layout: from the gathering on
         assert dry_run_counts(project) == {"gather_study": 5, **after_gather}
     with edited(pkg / "analysis" / "classify.py"):  # analysis: analysis, tables, figures
         assert dry_run_counts(project) == after_gather

@@ -112,7 +112,7 @@ def test_multi_omega_figure():
 
 
 def test_optional_lyapunov_panel():
-    from cvbvs.dataset import STUDY_VARIABLES
+    from cvbvs.pipeline.dataset import STUDY_VARIABLES
 
     ds = synthetic_study()
     assert len(bifurcation(ds, lyapunov=True).axes) == 2  # no such variable: no panel

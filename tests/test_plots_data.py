@@ -1,4 +1,4 @@
-"""Synthetic study datasets in the layout of cvbvs.dataset.study_dataset, with signals whose
+"""Synthetic study datasets in the layout of cvbvs.pipeline.gather.study_dataset, with signals whose
 Poincare points, spectra and envelopes are known exactly; and checks of the builder itself.
 
 Value i of a study carries, for every coordinate d,
@@ -24,7 +24,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from cvbvs.dataset import PARAMETERS, STUDY_VARIABLES, VARIABLES, dof_names
+from cvbvs.pipeline.dataset import PARAMETERS, STUDY_VARIABLES, VARIABLES, dof_names
 
 OMEGA = 1.95
 SPP = 16  # dense samples per period

@@ -6,7 +6,7 @@ import re
 import pytest
 from test_plots_data import synthetic_study
 
-from cvbvs.dataset import write_netcdf
+from cvbvs.pipeline.dataset import write_netcdf
 from cvbvs.plots import FIGURES, PAPER_FIGURES, make_figure, paper_figure, paper_inputs
 from cvbvs.plots.__main__ import main
 
@@ -46,7 +46,7 @@ def test_paper_figures_cover_the_paper():
     assert PAPER_FIGURES["fig09a"]["inputs"] == [("kbN", 1.58), ("kbN", 3.15)]
     assert PAPER_FIGURES["fig22"]["options"] == {"value": -0.117}
     assert str(paper_inputs("fig24b", "R")[1]) == "R/dx/omega2.98.nc"
-    assert str(paper_inputs("fig03")[0]) == "results/datasets/convergence/omega1.95.nc"
+    assert str(paper_inputs("fig03")[0]) == "results/analysed/convergence/omega1.95.nc"
 
 
 def test_make_figure_from_paths_and_save(root, tmp_path):

@@ -5,8 +5,8 @@ import math
 import pytest
 import yaml
 
-from cvbvs.dimensionless import coefficients, report
-from cvbvs.profile import OPTIONS, Profile, ProfileError, builtin_profiles, load_profile
+from cvbvs.model.dimensionless import coefficients, report
+from cvbvs.model.profile import OPTIONS, Profile, ProfileError, builtin_profiles, load_profile
 
 
 def literal_dict():

@@ -167,12 +167,12 @@ def test_killed_three_times_then_resumed_gives_the_same_data(reference, tmp_path
 def test_a_partial_netcdf_never_sits_under_the_final_name(tmp_path):
     """Kill a writer in the middle of write_netcdf: the target does not exist (only the
     temporary file does); a truncated file at a dataset path is refused, naming the file."""
-    from cvbvs.dataset import DatasetFileError, open_dataset
+    from cvbvs.pipeline.dataset import DatasetFileError, open_dataset
 
     target = tmp_path / "omega1.95.nc"
     script = (
         "import numpy as np, xarray as xr, sys\n"
-        "from cvbvs.dataset import write_netcdf\n"
+        "from cvbvs.pipeline.dataset import write_netcdf\n"
         "ds = xr.Dataset({'x': (('a', 'b'), np.random.default_rng(0).random((3000, 3000)))})\n"
         "ds['x'].encoding.update(zlib=True, complevel=9)\n"
         "write_netcdf(ds, sys.argv[1])\n"

@@ -10,9 +10,9 @@ import xarray as xr
 import yaml
 
 from cvbvs.cli import main
-from cvbvs.dataset import VARIABLES, point_dataset, write_netcdf
-from cvbvs.profile import ProfileError, load_profile
-from cvbvs.simulate import RunSettings, simulate
+from cvbvs.pipeline.dataset import VARIABLES, point_dataset, write_netcdf
+from cvbvs.model.profile import ProfileError, load_profile
+from cvbvs.solve.simulate import RunSettings, simulate
 
 SHORT = dict(transient_periods=5, sampled_periods=6, steps_per_period=128, dense_per_period=16)
 

@@ -4,8 +4,9 @@ import json
 
 import pytest
 
-from cvbvs.profile import ProfileError
-from cvbvs.studies import format_number, load_studies
+from cvbvs.model.profile import ProfileError
+from cvbvs.pipeline.config import ConfigError, check_config
+from cvbvs.pipeline.studies import format_number, load_studies
 
 BASE = {
     "settings": {"transient_periods": 10, "sampled_periods": 10},
@@ -30,7 +31,7 @@ def test_grid_points_and_keys():
     dx = studies["dx"].points()
     assert len(dx) == 121 and dx[60].value == 0.0
     assert dx[0].settings == {"transient_periods": 10, "sampled_periods": 50}
-    spec = json.loads(dx[0].job_spec())
+    spec = json.loads(dx[0].job().to_json())
     assert spec == {"profile": "literal", "overrides": dx[0].overrides,
                     "settings": dx[0].settings}
     assert len({p.key for p in dx}) == 121
@@ -40,8 +41,8 @@ def test_study_options_reach_the_job():
     config = json.loads(json.dumps(BASE))
     config["studies"]["kbN"]["options"] = {"cubic_projection": "eq7_printed"}
     point = load_studies(config)["kbN"].points()[0]
-    assert json.loads(point.job_spec())["options"] == {"cubic_projection": "eq7_printed"}
-    assert "options" not in json.loads(load_studies(BASE)["kbN"].points()[0].job_spec())
+    assert json.loads(point.job().to_json())["options"] == {"cubic_projection": "eq7_printed"}
+    assert "options" not in json.loads(load_studies(BASE)["kbN"].points()[0].job().to_json())
 
 
 def test_cli_job_applies_study_options(tmp_path):
@@ -49,7 +50,7 @@ def test_cli_job_applies_study_options(tmp_path):
     import yaml
 
     from cvbvs.cli import main
-    from cvbvs.pointfile import read_point_npz
+    from cvbvs.pipeline.pointfile import read_point_npz
 
     job = {"profile": "literal", "options": {"cubic_projection": "eq7_printed"},
            "overrides": {"omega": 1.95}, "settings": {"transient_periods": 2,
@@ -76,7 +77,7 @@ def test_format_number_is_exact_enough_and_file_safe():
         (lambda c: c["studies"]["kbN"].pop("omegas"), "studies.kbN.omegas: missing"),
         (lambda c: c["studies"]["kbN"].update(omegas=[1.95, -1]), "studies.kbN.omegas[1]"),
         (lambda c: c["studies"]["kbN"]["fixed"].update(kbN=1.0), "studies.kbN.fixed.kbN"),
-        (lambda c: c["studies"]["kbN"]["fixed"].update(b=1.5), "studies.kbN.fixed: b"),
+        (lambda c: c["studies"]["kbN"]["fixed"].update(b=1.5), "studies.kbN.fixed.b"),
         (lambda c: c["studies"]["kbN"].update(profile="nope"), "studies.kbN.profile"),
         (lambda c: c["studies"]["kbN"]["grid"].update(last=1), "studies.kbN.grid.last"),
         (lambda c: c["studies"]["kbN"]["grid"].update(values=[1]), "studies.kbN.grid"),
@@ -94,6 +95,6 @@ def test_format_number_is_exact_enough_and_file_safe():
 def test_errors_name_the_field(change, message):
     config = json.loads(json.dumps(BASE))
     change(config)
-    with pytest.raises(ProfileError) as err:
-        load_studies(config)
+    with pytest.raises(ConfigError) as err:
+        check_config(config)
     assert str(err.value).startswith(message), str(err.value)

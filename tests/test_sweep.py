@@ -1,4 +1,4 @@
-"""Batches and continuation (cvbvs.sweep, `cvbvs batch`, study batches): a batch gives the
+"""Batches and continuation (cvbvs.solve.sweep, `cvbvs batch`, study batches): a batch gives the
 numbers separate jobs give; a continuation starts each value exactly where the last ended."""
 
 import json
@@ -8,13 +8,14 @@ import pytest
 
 from cvbvs import simulate
 from cvbvs.cli import main
-from cvbvs.dimensionless import coefficients
-from cvbvs.model import assemble
-from cvbvs.pointfile import read_point_npz
-from cvbvs.profile import ProfileError, load_profile
-from cvbvs.simulate import RunSettings, run
-from cvbvs.studies import batch_job_spec, load_studies
-from cvbvs.sweep import sweep
+from cvbvs.model.dimensionless import coefficients
+from cvbvs.model.system import assemble
+from cvbvs.pipeline.pointfile import read_point_npz
+from cvbvs.model.profile import ProfileError, load_profile
+from cvbvs.pipeline.config import ConfigError, check_config
+from cvbvs.solve.simulate import RunSettings, run
+from cvbvs.pipeline.studies import batch_job, load_studies
+from cvbvs.solve.sweep import sweep
 
 SETTINGS = dict(transient_periods=15, sampled_periods=12, steps_per_period=128,
                 dense_per_period=16, dense_periods=6, lyapunov=True)
@@ -63,15 +64,15 @@ def test_cli_batch_writes_what_cli_point_writes(tmp_path):
         "omegas": [1.95], "batch": 2}}}
     study = load_studies(config)["s"]
     points = study.batches(1.95)["b0000"]
-    assert main(["batch", "--job", batch_job_spec(points), "-q", "-o",
+    assert main(["batch", "--job", batch_job(points).to_json(), "-q", "-o",
                  str(tmp_path / "b")]) == 0
     for p in points:
-        assert main(["point", "--job", p.job_spec(), "-q", "-o", str(tmp_path / "one.npz")]) == 0
+        assert main(["point", "--job", p.job().to_json(), "-q", "-o", str(tmp_path / "one.npz")]) == 0
         one, meta_one = read_point_npz(tmp_path / "one.npz")
         batch, meta_batch = read_point_npz(tmp_path / "b" / f"{p.key}.npz")
         for name in one:
             np.testing.assert_array_equal(one[name], batch[name], err_msg=name)
-        assert json.loads(meta_batch["spec"]) == json.loads(p.job_spec())
+        assert json.loads(meta_batch["spec"]) == json.loads(p.job().to_json())
         assert meta_batch["continued_from"] is None
 
 
@@ -97,7 +98,7 @@ def test_continuation_both_makes_an_up_and_a_down_study_of_one_batch_each():
     up, down = studies["s-up"], studies["s-down"]
     assert [p.value for p in up.batches(1.95)["b0000"]] == [1e10, 2e10, 3e10, 4e10, 5e10]
     assert [p.value for p in down.batches(1.95)["b0000"]] == [5e10, 4e10, 3e10, 2e10, 1e10]
-    assert json.loads(batch_job_spec(down.batches(1.95)["b0000"]))["continuation"] is True
+    assert json.loads(batch_job(down.batches(1.95)["b0000"]).to_json())["continuation"] is True
     assert up.values == down.values  # datasets keep increasing coordinates
 
 
@@ -119,15 +120,15 @@ def test_spaced_grids_of_values_and_omegas():
      "studies.s.omegas.spacing"),
 ])
 def test_batch_and_grid_errors_name_the_field(extra, field):
-    with pytest.raises(ProfileError) as err:
-        load_studies(study(**extra))
+    with pytest.raises(ConfigError) as err:
+        check_config(study(**extra))
     assert str(err.value).startswith(field), str(err.value)
 
 
 def test_continuation_of_the_mode_count_is_refused():
     config = study(continuation="up")
     config["studies"]["s"].update(parameter="n_modes", grid={"values": [1, 2]})
-    with pytest.raises(ProfileError, match="studies.s.continuation: n_modes"):
+    with pytest.raises(ConfigError, match="studies.s.continuation: n_modes"):
         load_studies(config)
 
 
@@ -135,5 +136,5 @@ def test_continuation_names_may_not_clash():
     config = study(continuation="both")
     config["studies"]["s-up"] = dict(config["studies"]["s"], continuation=None)
     del config["studies"]["s-up"]["continuation"]
-    with pytest.raises(ProfileError, match="makes a study 's-up'"):
+    with pytest.raises(ConfigError, match="makes a study 's-up'"):
         load_studies(config)

@@ -11,11 +11,11 @@
 import numpy as np
 import pytest
 
-from cvbvs.dimensionless import coefficients
-from cvbvs.integrate import Stepper, integrate_steps, kernel_arguments
-from cvbvs.model import assemble, linearise, static_equilibrium
-from cvbvs.profile import load_profile
-from cvbvs.simulate import simulate
+from cvbvs.model.dimensionless import coefficients
+from cvbvs.solve.integrate import Stepper, integrate_steps, kernel_arguments
+from cvbvs.model.system import assemble, linearise, static_equilibrium
+from cvbvs.model.profile import load_profile
+from cvbvs.solve.simulate import simulate
 
 
 def advance(system, z0, v0, periods, spp, method):

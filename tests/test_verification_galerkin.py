@@ -14,9 +14,9 @@ from scipy.integrate import IntegrationWarning
 from scipy.integrate import quad as _quad
 
 import reference_model as rm
-from cvbvs.dimensionless import coefficients
-from cvbvs.galerkin import cubic_tensor, mode_shapes, quartic_integral
-from cvbvs.model import assemble
+from cvbvs.model.dimensionless import coefficients
+from cvbvs.model.galerkin import cubic_tensor, mode_shapes, quartic_integral
+from cvbvs.model.system import assemble
 from verify_helpers import profile
 
 N_MAX = 6

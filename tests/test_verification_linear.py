@@ -14,10 +14,10 @@ import pytest
 import scipy.linalg
 
 import reference_model as rm
-from cvbvs.dimensionless import coefficients, report
-from cvbvs.model import assemble, linearise, static_equilibrium
-from cvbvs.profile import load_profile
-from cvbvs.simulate import RunSettings, run
+from cvbvs.model.dimensionless import coefficients, report
+from cvbvs.model.system import assemble, linearise, static_equilibrium
+from cvbvs.model.profile import load_profile
+from cvbvs.solve.simulate import RunSettings, run
 from verify_helpers import pair, profile, relative_to_range, run_cvbvs
 
 # --- 2. steady-state harmonic response of the linear system ---------------------------------
@@ -242,7 +242,7 @@ def test_eq4_sign_is_unstable_with_growth_rate_11():
 
 @pytest.mark.parametrize("name", ["literal", "light-beam", "diagnostic"])
 def test_etdrk4_is_exact_on_the_linear_undamped_system(name):
-    # cvbvs.integrate: "the stiff linear modes ... are integrated exactly".  With every cubic
+    # cvbvs.solve.integrate: "the stiff linear modes ... are integrated exactly".  With every cubic
     # term, damper and load off, ETDRK4's step is z -> exp(hA) z, so the only error is the
     # accuracy of exp(hA).  Exact solution by modal superposition of our own eigh(K, M):
     # q(t) = Phi (cos(w t) a + sin(w t)/w b), a = Phi^T M q0, b = Phi^T M v0.

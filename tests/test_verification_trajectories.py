@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import reference_model as rm
-from cvbvs.simulate import RunSettings, run, simulate
+from cvbvs.solve.simulate import RunSettings, run, simulate
 from verify_helpers import pair, profile, relative_to_range, run_cvbvs, static_state
 
 DENSE = 32  # samples per period in both records

@@ -11,10 +11,10 @@ import math
 import numpy as np
 
 import reference_model as rm
-from cvbvs.dimensionless import coefficients
-from cvbvs.model import assemble
-from cvbvs.profile import load_profile
-from cvbvs.simulate import RunSettings, run
+from cvbvs.model.dimensionless import coefficients
+from cvbvs.model.system import assemble
+from cvbvs.model.profile import load_profile
+from cvbvs.solve.simulate import RunSettings, run
 
 #: Dampers of the beam and the vehicle, all set to zero by ``undamped``.
 DAMPERS = dict(beam={"cb": 0.0}, vehicle={"cs1": 0.0, "cs2": 0.0, "ct1": 0.0, "ct2": 0.0})

@@ -1,4 +1,4 @@
-"""Analyse a whole study dataset (layout of :func:`cvbvs.dataset.study_dataset`): one motion
+"""Analyse a whole study dataset (layout of :func:`cvbvs.pipeline.gather.study_dataset`): one motion
 label, its evidence and the main frequency components per swept value.
 
 The result is an xarray Dataset along the study's parameter, with ``long_name`` and ``units``

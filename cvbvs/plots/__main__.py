@@ -1,7 +1,7 @@
 """Command line: ``python -m cvbvs.plots``.
 
     python -m cvbvs.plots list
-    python -m cvbvs.plots paper fig05a results/figures/fig05a [--root results/datasets]
+    python -m cvbvs.plots paper fig05a results/figures/fig05a [--inputs A.nc ... | --root DIR]
     python -m cvbvs.plots figure four_panel out/stem data.nc --set value=5.5955e11
 """
 
@@ -42,7 +42,11 @@ def main(argv=None) -> int:
     pp = sub.add_parser("paper", help="one named figure of the paper")
     pp.add_argument("name", choices=sorted(PAPER_FIGURES))
     pp.add_argument("out_stem")
-    pp.add_argument("--root", default="results/datasets")
+    where = pp.add_mutually_exclusive_group()
+    where.add_argument("--inputs", nargs="+", metavar="NC",
+                       help="its analysed datasets, in the catalogue's order (the pipeline)")
+    where.add_argument("--root", help="a directory of <study>/omega<w>.nc files "
+                                      "(default: results/analysed)")
     pp.add_argument("--formats", default="png,svg")
     pp.add_argument("--set", action="append", metavar="KEY=VALUE")
     fp = sub.add_parser("figure", help="one figure of a kind from dataset files")
@@ -61,7 +65,8 @@ def main(argv=None) -> int:
         return 0
     formats = [f for f in args.formats.split(",") if f]
     if args.command == "paper":
-        paper_figure(args.name, args.root, args.out_stem, formats, **_options(args.set))
+        paper_figure(args.name, args.inputs or args.root, args.out_stem, formats,
+                     **_options(args.set))
     else:
         make_figure(args.kind, *args.datasets, out_stem=args.out_stem, formats=formats,
                     **_options(args.set))

@@ -25,7 +25,7 @@ from typing import Any, Iterable
 import matplotlib as mpl
 import numpy as np
 
-from ..dataset import format_number  # noqa: F401  (re-exported: file names of the pipeline)
+from ..pipeline.dataset import format_number  # noqa: F401  (re-exported: file names of the pipeline)
 from matplotlib.figure import Figure
 from matplotlib.ticker import Formatter
 

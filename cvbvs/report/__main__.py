@@ -32,7 +32,7 @@ def main(argv=None) -> int:
         return 0
     import yaml
 
-    from ..studies import load_studies
+    from ..pipeline.studies import load_studies
     from .parameters import write_parameters
 
     with open(args.config, encoding="utf-8") as fh:

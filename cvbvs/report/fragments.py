@@ -27,8 +27,8 @@ import numpy as np
 
 from ..claims import (AGREE_FRACTION, COORDINATES, DISAGREE_FRACTION, DISPLAY_SCALE, SECTIONS,
                       SWEEP_RANGES, VERDICTS, evaluate_all, load_claims)
-from ..dataset import format_number
-from ..profile import OPTIONS
+from ..pipeline.dataset import format_number
+from ..model.profile import OPTIONS
 from .fmt import esc, label_text, num, pct, power, scaled, slug, table
 
 #: The paper's parameter studies and their section, table and symbol.

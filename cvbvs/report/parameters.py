@@ -35,10 +35,10 @@ from typing import Any, Mapping
 import numpy as np
 
 from ..claims import PAPER_GRID_STEPS, SWEEP_RANGES, load_claims
-from ..dataset import dof_names
-from ..dimensionless import coefficients, report
-from ..model import assemble, linearise
-from ..profile import _NUMERIC_FIELDS, OPTIONS, Profile, load_profile
+from ..pipeline.dataset import dof_names
+from ..model.dimensionless import coefficients, report
+from ..model.system import assemble, linearise
+from ..model.profile import _NUMERIC_FIELDS, OPTIONS, Profile, load_profile
 
 #: The profile that is Table 1 as printed; always reported, as the reference.
 REFERENCE_PROFILE = "literal"

@@ -6,10 +6,10 @@ rule analyse_study:
     conda:
         ENV
     input:
-        dataset="results/datasets/{study}/omega{omega}.nc",
+        dataset=paths.dataset_file("{study}", "{omega}"),
         code=ANALYSIS_SOURCES,
     output:
-        "results/analysed/{study}/omega{omega}.nc",
+        paths.analysed_file("{study}", "{omega}"),
     log:
         "logs/analyse/{study}/omega{omega}.log",
     wildcard_constraints:
@@ -26,9 +26,9 @@ rule table:
         analysed=lambda w: study_analysed(TABLE_STUDIES[int(w.n)]),
         code=ANALYSIS_SOURCES,
     output:
-        csv="results/tables/table{n}.csv",
-        markdown="results/tables/table{n}.md",
-        comparison="results/tables/table{n}-comparison.md",
+        csv=paths.table_file("{n}", "csv"),
+        markdown=paths.table_file("{n}", "markdown"),
+        comparison=paths.table_file("{n}", "comparison"),
     log:
         "logs/tables/table{n}.log",
     wildcard_constraints:
@@ -45,7 +45,7 @@ rule regime_map:
         analysed=lambda w: study_analysed(w.study),
         code=MAP_SOURCES,
     output:
-        "results/maps/{study}.nc",
+        paths.map_file("{study}"),
     log:
         "logs/maps/{study}.log",
     wildcard_constraints:

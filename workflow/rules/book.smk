@@ -9,11 +9,11 @@ rule parameters:
         ENV
     input:
         profiles=sorted({profile_file(s) for s in STUDIES.values()}
-                        | {str(PACKAGE / "profiles" / "literal.yaml")}),
+                        | {str(PACKAGE / "model" / "profiles" / "literal.yaml")}),
         core=CORE_SOURCES,
         code=REPORT_SOURCES,
     output:
-        "results/book/parameters.json",
+        paths.BOOK_PARAMETERS,
     params:
         studies=json.dumps({name: s.to_dict() for name, s in STUDIES.items()}),
     log:
@@ -31,7 +31,7 @@ rule book:
         tables=all_tables(),
         figures=all_figures(),
         maps=all_maps(),
-        parameters="results/book/parameters.json",
+        parameters=paths.BOOK_PARAMETERS,
         config=str(BOOK_DIR / "_config.yml"),
         sources=BOOK_SOURCES,
         code=REPORT_SOURCES,

@@ -4,21 +4,19 @@ import sys
 from importlib.machinery import EXTENSION_SUFFIXES
 from pathlib import Path
 
-from snakemake.utils import validate
+from cvbvs.paper.vocabulary import TABLE_STUDIES
+from cvbvs.pipeline import paths
+from cvbvs.pipeline.config import ConfigError, check_config
+from cvbvs.pipeline.studies import batch_job
+from cvbvs.plots.catalogue import PAPER_FIGURES  # the figures' inputs: no matplotlib
+from cvbvs.solve import aot
 
-from cvbvs import aot
-from cvbvs.dataset import format_number
-from cvbvs.plots.registry import PAPER_FIGURES
-from cvbvs.profile import ProfileError
-from cvbvs.studies import batch_job_spec, load_studies
-
-# cvbvs's own checks first: their messages name the field and its allowed values (the JSON
-# schema's do not list allowed keys); the schema then stands behind them and sets defaults.
+# The one gate: cvbvs/pipeline/config.schema.yaml (its defaults filled into `config`), then
+# the checks that need the model.  A bad config stops here, before any job, naming the field.
 try:
-    STUDIES = load_studies(config)
-except ProfileError as err:  # a bad config stops here, before any job, naming the field
+    STUDIES = check_config(config)
+except ConfigError as err:
     sys.exit(f"cvbvs: invalid configuration: {err}")
-validate(config, workflow.source_path("../schemas/config.schema.yaml"))
 
 # Every point, keyed the way its file is named.
 POINTS = {
@@ -30,24 +28,27 @@ OMEGA_POINTS = {}
 for _p in POINTS.values():
     OMEGA_POINTS.setdefault((_p.study, _p.omega_key), []).append(_p)
 
-# The science code a simulation depends on.  Snakemake does not follow imports, so naming
-# these files as inputs is what makes an edit of the model or integrator rerun the sims.
+# The science code a simulation depends on: every file of the model and solve folders, and
+# the modules a job runs through (its command line, its job type, its output file).
+# Snakemake does not follow imports, so naming these files as inputs is what makes an edit
+# of the model or integrator rerun the sims.
 PACKAGE = Path(workflow.basedir) / "cvbvs"
 CORE_SOURCES = sorted(
-    str(PACKAGE / f)
-    for f in ("profile.py", "dimensionless.py", "galerkin.py", "model.py", "kernels.py",
-              "integrate.py", "simulate.py", "sweep.py", "aot.py", "cli.py", "pointfile.py")
-) + sorted(str(p) for p in (PACKAGE / "profiles").glob("*.yaml"))
-LAYOUT_SOURCES = [str(PACKAGE / "dataset.py"), str(PACKAGE / "pointfile.py")]
+    str(p) for folder in ("model", "solve") for p in (PACKAGE / folder).rglob("*")
+    if p.is_file() and p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts
+) + [str(PACKAGE / f) for f in ("cli.py", "pipeline/jobs.py", "pipeline/pointfile.py",
+                                 "pipeline/paths.py")]
+LAYOUT_SOURCES = [str(PACKAGE / "pipeline" / f) for f in ("dataset.py", "gather.py",
+                                                          "pointfile.py")]
 # One file standing for all of CORE_SOURCES (their content hashes), so that each of ~2 000
 # per-value jobs has three inputs instead of fifteen: the scheduler hashes every job's
 # inputs each round, and that cost grows with jobs x inputs.
-CORE_FINGERPRINT = "results/kernels/core-sources.sha256"
+CORE_FINGERPRINT = paths.CORE_FINGERPRINT
 # The software of every rule, for `snakemake --use-conda` (the same pinned requirements).
 ENV = "../envs/cvbvs.yaml"
 
-KERNEL_DIR = "results/kernels"
-if config.get("kernel", "aot") == "aot":
+KERNEL_DIR = paths.KERNEL_DIR
+if config["kernel"] == "aot":
     KERNEL = f"{KERNEL_DIR}/{aot.module_name()}{EXTENSION_SUFFIXES[0]}"
 else:
     KERNEL = f"{KERNEL_DIR}/jit-{aot.source_hash()}.done"
@@ -56,23 +57,15 @@ else:
 def profile_file(item):
     """The YAML of a point's or a study's profile (built-in or user's): an input, so that
     editing it reruns what uses it."""
-    builtin = PACKAGE / "profiles" / f"{item.profile}.yaml"
+    builtin = PACKAGE / "model" / "profiles" / f"{item.profile}.yaml"
     return str(builtin) if builtin.is_file() else item.profile
-
-
-def batch_dir(study, omega_key, batch):
-    return f"results/batches/{study}/omega{omega_key}/{batch}"
 
 
 def sim_file(point):
     """A point's .npz: a job's output of its own, or a file inside its batch's directory."""
     if point.batch:
-        return f"{batch_dir(point.study, point.omega_key, point.batch)}/{point.key}.npz"
-    return f"results/sims/{point.study}/omega{point.omega_key}/{point.key}.npz"
-
-
-def dataset_file(study, omega_key):
-    return f"results/datasets/{study}/omega{omega_key}.nc"
+        return paths.batch_member(point.study, point.omega_key, point.batch, point.key)
+    return paths.sim_file(point.study, point.omega_key, point.key)
 
 
 def omega_points(wildcards):
@@ -84,7 +77,7 @@ def study_sims(wildcards):
     directories of its batches."""
     points = omega_points(wildcards)
     if points and points[0].batch:
-        return sorted({batch_dir(p.study, p.omega_key, p.batch) for p in points})
+        return sorted({paths.batch_dir(p.study, p.omega_key, p.batch) for p in points})
     return [sim_file(p) for p in points]
 
 
@@ -101,7 +94,7 @@ def study_point_files(wildcards):
 
 # Every batch, keyed the way its directory is named.
 BATCHES = {
-    (name, format_number(w), key): points
+    (name, paths.format_number(w), key): points
     for name, study in STUDIES.items() if study.batched
     for w in study.omegas for key, points in study.batches(w).items()
 }
@@ -112,7 +105,7 @@ def batch_of(wildcards):
 
 
 def all_datasets():
-    return sorted({dataset_file(p.study, p.omega_key) for p in POINTS.values()})
+    return sorted({paths.dataset_file(p.study, p.omega_key) for p in POINTS.values()})
 
 
 def point_of(wildcards):
@@ -127,24 +120,16 @@ ANALYSIS_SOURCES = sorted(str(p) for p in (PACKAGE / "analysis").glob("*.py")
     str(PACKAGE / "data" / "paper_tables.md")
 ]
 
-# Table number -> the study it is built from (Tables 2-5 of the paper).
-TABLE_STUDIES = {2: "kbN", 3: "mu", 4: "fp", 5: "dx"}
-
-
-def analysed_file(study, omega_key):
-    return f"results/analysed/{study}/omega{omega_key}.nc"
-
-
 def study_analysed(study):
-    return sorted(analysed_file(study, w) for s, w in OMEGA_POINTS if s == study)
+    return sorted(paths.analysed_file(study, w) for s, w in OMEGA_POINTS if s == study)
 
 
 def all_analysed():
-    return sorted({analysed_file(p.study, p.omega_key) for p in POINTS.values()})
+    return sorted({paths.analysed_file(p.study, p.omega_key) for p in POINTS.values()})
 
 
 def all_tables():
-    return [f"results/tables/table{n}.md" for n, s in TABLE_STUDIES.items() if s in STUDIES]
+    return [paths.table_file(n) for n, s in TABLE_STUDIES.items() if s in STUDIES]
 
 
 # --- figures -------------------------------------------------------------------------------
@@ -154,13 +139,14 @@ _CONFIGURED = {(p.study, p.omega_key) for p in POINTS.values()}
 
 
 def figure_inputs(name):
-    return [analysed_file(s, format_number(w)) for s, w in PAPER_FIGURES[name]["inputs"]]
+    return [paths.analysed_file(s, paths.format_number(w))
+            for s, w in PAPER_FIGURES[name]["inputs"]]
 
 
 # The figures whose datasets this config produces (the tiny test config has only some).
 FIGURE_NAMES = sorted(
-    name for name, spec in PAPER_FIGURES.items()
-    if all((s, format_number(w)) in _CONFIGURED for s, w in spec["inputs"])
+    name for name, figure in PAPER_FIGURES.items()
+    if all((s, paths.format_number(w)) in _CONFIGURED for s, w in figure["inputs"])
 )
 
 
@@ -176,13 +162,13 @@ def continuation_inputs(name):
 
 
 def all_figures():
-    return ([f"results/figures/{name}.png" for name in FIGURE_NAMES]
-            + [f"results/figures/maps/{name}.png" for name in MAP_STUDIES]
-            + [f"results/figures/continuation/{name}.png" for name in CONTINUATIONS])
+    return ([f"{paths.figure_stem(name)}.png" for name in FIGURE_NAMES]
+            + [f"{paths.map_figure_stem(name)}.png" for name in MAP_STUDIES]
+            + [f"{paths.continuation_figure_stem(name)}.png" for name in CONTINUATIONS])
 
 
 def all_maps():
-    return [f"results/maps/{name}.nc" for name in MAP_STUDIES]
+    return [paths.map_file(name) for name in MAP_STUDIES]
 
 
 # --- the book ------------------------------------------------------------------------------
@@ -192,7 +178,7 @@ BOOK_SOURCES = sorted(str(p) for p in BOOK_DIR.rglob("*") if p.is_file()
 REPORT_SOURCES = sorted(str(p) for p in (PACKAGE / "report").glob("*.py")) + [
     str(PACKAGE / "claims.py"), str(PACKAGE / "claims.yaml")
 ]
-BOOK_HTML = "results/book/_build/html/index.html"
+BOOK_HTML = paths.BOOK_HTML
 
 
 def all_book():

@@ -9,32 +9,32 @@ rule figure:
         data=lambda w: figure_inputs(w.name),
         code=PLOT_SOURCES,
     output:
-        png="results/figures/{name}.png",
-        svg="results/figures/{name}.svg",
+        png=paths.figure_stem("{name}") + ".png",
+        svg=paths.figure_stem("{name}") + ".svg",
     log:
         "logs/figures/{name}.log",
     wildcard_constraints:
         name="[A-Za-z0-9_.-]+",
     shell:
-        "python -m cvbvs.plots paper {wildcards.name} results/figures/{wildcards.name} "
-        "--root results/analysed > {log} 2>&1"
+        "python -m cvbvs.plots paper {wildcards.name} $(dirname {output.png:q})/{wildcards.name} "
+        "--inputs {input.data:q} > {log} 2>&1"
 
 
 rule regime_map_figure:
     conda:
         ENV
     input:
-        data="results/maps/{study}.nc",
+        data=paths.map_file("{study}"),
         code=PLOT_SOURCES,
     output:
-        png="results/figures/maps/{study}.png",
-        svg="results/figures/maps/{study}.svg",
+        png=paths.map_figure_stem("{study}") + ".png",
+        svg=paths.map_figure_stem("{study}") + ".svg",
     log:
         "logs/figures/maps/{study}.log",
     wildcard_constraints:
         study="[^/]+",
     shell:
-        "python -m cvbvs.plots figure regime_map results/figures/maps/{wildcards.study} "
+        "python -m cvbvs.plots figure regime_map $(dirname {output.png:q})/{wildcards.study} "
         "{input.data} > {log} 2>&1"
 
 
@@ -46,12 +46,12 @@ rule continuation_figure:
         data=lambda w: continuation_inputs(w.name),
         code=PLOT_SOURCES,
     output:
-        png="results/figures/continuation/{name}.png",
-        svg="results/figures/continuation/{name}.svg",
+        png=paths.continuation_figure_stem("{name}") + ".png",
+        svg=paths.continuation_figure_stem("{name}") + ".svg",
     log:
         "logs/figures/continuation/{name}.log",
     wildcard_constraints:
         name="[^/]+",
     shell:
-        "python -m cvbvs.plots figure continuation results/figures/continuation/{wildcards.name} "
+        "python -m cvbvs.plots figure continuation $(dirname {output.png:q})/{wildcards.name} "
         "{input.data} > {log} 2>&1"

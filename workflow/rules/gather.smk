@@ -8,7 +8,7 @@ rule gather_study:
         sims=study_sims,
         layout=LAYOUT_SOURCES,
     output:
-        "results/datasets/{study}/omega{omega}.nc",
+        paths.dataset_file("{study}", "{omega}"),
     params:
         files=study_point_files,
         study=lambda w: dataset_study(w),

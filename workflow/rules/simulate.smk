@@ -6,7 +6,7 @@ rule compile_kernel:
     conda:
         ENV
     input:
-        sources=[str(PACKAGE / "kernels.py"), str(PACKAGE / "aot.py")],
+        sources=[str(PACKAGE / "solve" / "kernels.py"), str(PACKAGE / "solve" / "aot.py")],
     output:
         KERNEL,
     log:
@@ -16,9 +16,9 @@ rule compile_kernel:
     shell:
         """
         if [ {params.mode} = aot ]; then
-            python -m cvbvs.aot $(dirname {output}) > {log} 2>&1
+            python -m cvbvs.solve.aot $(dirname {output}) > {log} 2>&1
         else
-            python -c 'from cvbvs.kernels import integrate_steps' > {log} 2>&1 && touch {output}
+            python -c 'from cvbvs.solve.kernels import integrate_steps' > {log} 2>&1 && touch {output}
         fi
         """
 
@@ -49,9 +49,9 @@ rule simulate_batch:
         kernel=KERNEL,
         profile=lambda w: profile_file(batch_of(w)[0]),
     output:
-        directory("results/batches/{study}/omega{omega}/{batch}"),
+        directory(paths.batch_dir("{study}", "{omega}", "{batch}")),
     params:
-        job=lambda w: batch_job_spec(batch_of(w)),
+        job=lambda w: batch_job(batch_of(w)).to_json(),
     log:
         "logs/batches/{study}/omega{omega}/{batch}.log",
     wildcard_constraints:
@@ -72,9 +72,9 @@ rule simulate_value:
         kernel=KERNEL,
         profile=lambda w: profile_file(point_of(w)),
     output:
-        "results/sims/{study}/omega{omega}/{key}.npz",
+        paths.sim_file("{study}", "{omega}", "{key}"),
     params:
-        job=lambda w: point_of(w).job_spec(),
+        job=lambda w: point_of(w).job().to_json(),
     log:
         "logs/sims/{study}/omega{omega}/{key}.log",
     wildcard_constraints:

@@ -2,7 +2,7 @@
 import sys
 
 from cvbvs.analysis.study import analyse_study
-from cvbvs.dataset import open_dataset, write_netcdf
+from cvbvs.pipeline.dataset import open_dataset, write_netcdf
 
 with open(snakemake.log[0], "w") as log:  # noqa: F821  (snakemake injects this object)
     sys.stderr = log

@@ -2,8 +2,9 @@
 import json
 import sys
 
-from cvbvs.dataset import study_dataset, write_netcdf
-from cvbvs.pointfile import PointFileError
+from cvbvs.pipeline.dataset import write_netcdf
+from cvbvs.pipeline.gather import study_dataset
+from cvbvs.pipeline.pointfile import PointFileError
 
 with open(snakemake.log[0], "w") as log:  # noqa: F821  (snakemake injects this object)
     sys.stderr = log

@@ -5,7 +5,7 @@ import tempfile
 from pathlib import Path
 
 from cvbvs.analysis.tables import write_table
-from cvbvs.dataset import open_dataset
+from cvbvs.pipeline.dataset import open_dataset
 
 with open(snakemake.log[0], "w") as log:  # noqa: F821  (snakemake injects this object)
     sys.stderr = log

@@ -4,7 +4,7 @@ import sys
 import xarray as xr
 
 from cvbvs.analysis.regime_map import regime_map
-from cvbvs.dataset import write_netcdf
+from cvbvs.pipeline.dataset import write_netcdf
 
 with open(snakemake.log[0], "w") as log:  # noqa: F821  (snakemake injects this object)
     sys.stderr = log

@@ -2,14 +2,14 @@
 
 Both methods are applied to the system linearised about its static equilibrium,
 z' = A_t z with A_t = [[0, I], [-M^-1 K_t, -M^-1 C]] and K_t = K + dg/dq (the tangent
-stiffness, :func:`cvbvs.model.tangent_stiffness`).  One step is then a matrix G(h):
+stiffness, :func:`cvbvs.model.system.tangent_stiffness`).  One step is then a matrix G(h):
 
 * ``rk4`` treats everything explicitly: G = R(h A_t), R(x) = 1 + x + x^2/2 + x^3/6 + x^4/24
   (so |h lambda| <= ~2.8 on the imaginary axis; on the stiff literal profile the fastest
   linear mode sets the step).
 * ``etdrk4`` integrates the linear part A exactly and only the linearised cubic terms
   N = -dg/dq explicitly: G is Cox & Matthews' four stages applied to z' = A z + B N q, built
-  from the same matrices the kernel uses (:class:`cvbvs.integrate.Stepper`).
+  from the same matrices the kernel uses (:class:`cvbvs.solve.integrate.Stepper`).
 
 The step is stable when the spectral radius of G is <= 1.  A point whose linearisation is
 itself unstable (an eigenvalue with Re > 0) grows physically whatever the step: there is
@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .integrate import Stepper
-from .model import System, static_equilibrium, tangent_stiffness
+from ..model.system import System, static_equilibrium, tangent_stiffness
 
 #: Fewer steps than this per forcing period do not resolve the forcing (accuracy, not
 #: stability): a fourth-order method at 16 steps already has errors of order (2 pi/16)^4/120.

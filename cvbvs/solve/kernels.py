@@ -2,9 +2,9 @@
 
 This module holds only numba code, so that it can be compiled two ways from one source:
 just in time (``numba.njit(cache=True)``, the fallback) or ahead of time into a plain
-extension module (:mod:`cvbvs.aot`), which a per-value pipeline job loads without importing
-numba at all.  :mod:`cvbvs.integrate` chooses.  Keep the signatures here in step with
-:data:`cvbvs.aot.SIGNATURE`.
+extension module (:mod:`cvbvs.solve.aot`), which a per-value pipeline job loads without importing
+numba at all.  :mod:`cvbvs.solve.integrate` chooses.  Keep the signatures here in step with
+:data:`cvbvs.solve.aot.SIGNATURE`.
 """
 
 import numpy as np

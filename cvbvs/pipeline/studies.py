@@ -5,7 +5,7 @@ others fixed::
 
     kbN:
       profile: literal            # built-in name or YAML path
-      parameter: kbN              # any cvbvs.dimensionless.OVERRIDABLE name
+      parameter: kbN              # any cvbvs.model.dimensionless.OVERRIDABLE name
       grid: {step: 1.4725e10, first: 2, last: 140}     # values k * step, k = first..last
       omegas: [1.58, 1.95, 3.15]
       fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
@@ -37,21 +37,19 @@ Nothing here knows about Snakemake; the workflow calls :func:`load_studies` and
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, field, replace
 from typing import Any, Mapping
 
-from .dataset import format_number
-from .dimensionless import OVERRIDABLE, coefficients
-from .model import assemble
-from .profile import ProfileError, load_profile
-from .simulate import SETTING_NAMES, RunSettings
-from .stability import MIN_STEPS_PER_PERIOD, steps_problem
+from .paths import format_number
+from ..model.dimensionless import OVERRIDABLE, coefficients
+from ..model.system import assemble
+from ..model.profile import ProfileError, load_profile
+from .config import ConfigError
+from .jobs import BatchJob, PointJob
+from ..solve.simulate import SETTING_NAMES, RunSettings
+from ..solve.stability import MIN_STEPS_PER_PERIOD, steps_problem
 
-#: Top-level keys of a pipeline config (workflow/schemas/config.schema.yaml).
-CONFIG_KEYS = ("kernel", "only", "settings", "studies")
-KERNELS = ("aot", "jit")
 STUDY_KEYS = {"profile", "parameter", "grid", "omegas", "fixed", "options", "settings",
               "description", "batch", "continuation", "map"}
 CONTINUATION = ("up", "down", "both")
@@ -78,16 +76,9 @@ class Point:
     def omega_key(self) -> str:
         return format_number(self.omega)
 
-    def job_spec(self) -> str:
-        """Everything that determines this point's result, as canonical JSON.
-
-        The pipeline passes it to the job and uses it as the job's parameters, so a change of
-        any of it -- and nothing else -- reruns the job.
-        """
-        spec = {"profile": self.profile, "overrides": self.overrides, "settings": self.settings}
-        if self.options:
-            spec["options"] = self.options
-        return json.dumps(spec, sort_keys=True)
+    def job(self) -> "PointJob":
+        """Everything that determines this point's result (see :mod:`cvbvs.pipeline.jobs`)."""
+        return PointJob(self.profile, self.overrides, self.settings, self.options)
 
 
 @dataclass(frozen=True)
@@ -142,16 +133,9 @@ class Study:
                 "batch": self.batch, "continuation": self.continuation, "map": self.map}
 
 
-def batch_job_spec(points: list[Point]) -> str:
-    """Everything that determines a batch's results, as canonical JSON (see
-    :meth:`Point.job_spec`): its points in run order, and whether they continue."""
-    first = points[0]
-    spec = {"profile": first.profile, "settings": first.settings,
-            "continuation": first.continues,
-            "points": [{"key": p.key, "overrides": p.overrides} for p in points]}
-    if first.options:
-        spec["options"] = first.options
-    return json.dumps(spec, sort_keys=True)
+def batch_job(points: list[Point]) -> BatchJob:
+    """The job of a batch: its points in run order, and whether they continue."""
+    return BatchJob.from_points(points)
 
 
 def _spaced_values(path: str, grid: Mapping[str, Any]) -> tuple:
@@ -159,21 +143,21 @@ def _spaced_values(path: str, grid: Mapping[str, Any]) -> tuple:
     allowed = {"from", "to", "num", "spacing"}
     missing, extra = {"from", "to", "num"} - set(grid), set(grid) - allowed
     if missing or extra:
-        raise ProfileError(f"{path}: needs from, to, num and optionally spacing (missing "
+        raise ConfigError(f"{path}: needs from, to, num and optionally spacing (missing "
                            f"{sorted(missing)}, unknown {sorted(extra)})")
     lo, hi, num = grid["from"], grid["to"], grid["num"]
     spacing = grid.get("spacing", "linear")
     for name, v in (("from", lo), ("to", hi)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise ProfileError(f"{path}.{name}: expected a finite number, got {v!r}")
+            raise ConfigError(f"{path}.{name}: expected a finite number, got {v!r}")
     if isinstance(num, bool) or not isinstance(num, int) or num < 2:
-        raise ProfileError(f"{path}.num: expected an integer >= 2, got {num!r}")
+        raise ConfigError(f"{path}.num: expected an integer >= 2, got {num!r}")
     if not hi > lo:
-        raise ProfileError(f"{path}.to: must be > from ({lo}), got {hi!r}")
+        raise ConfigError(f"{path}.to: must be > from ({lo}), got {hi!r}")
     if spacing not in ("linear", "log"):
-        raise ProfileError(f"{path}.spacing: must be one of ['linear', 'log'], got {spacing!r}")
+        raise ConfigError(f"{path}.spacing: must be one of ['linear', 'log'], got {spacing!r}")
     if spacing == "log" and not lo > 0:
-        raise ProfileError(f"{path}.from: log spacing needs from > 0, got {lo!r}")
+        raise ConfigError(f"{path}.from: log spacing needs from > 0, got {lo!r}")
     t = [k / (num - 1) for k in range(num)]
     raw = ([lo * (hi / lo) ** u for u in t] if spacing == "log"
            else [lo + (hi - lo) * u for u in t])
@@ -182,20 +166,20 @@ def _spaced_values(path: str, grid: Mapping[str, Any]) -> tuple:
 
 def _grid_values(path: str, grid: Any, parameter: str) -> tuple:
     if not isinstance(grid, Mapping):
-        raise ProfileError(f"{path}: expected a mapping with 'values' or 'step/first/last'")
+        raise ConfigError(f"{path}: expected a mapping with 'values' or 'step/first/last'")
     if "values" in grid:
         if set(grid) != {"values"}:
-            raise ProfileError(f"{path}: 'values' cannot be combined with {sorted(set(grid) - {'values'})}")
+            raise ConfigError(f"{path}: 'values' cannot be combined with {sorted(set(grid) - {'values'})}")
         values = grid["values"]
         if not isinstance(values, list) or not values:
-            raise ProfileError(f"{path}.values: expected a non-empty list of strictly "
+            raise ConfigError(f"{path}.values: expected a non-empty list of strictly "
                                f"increasing numbers, got {values!r}")
         for i, v in enumerate(values):
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise ProfileError(f"{path}.values[{i}]: expected a finite number, got {v!r}")
+                raise ConfigError(f"{path}.values[{i}]: expected a finite number, got {v!r}")
         for i in range(1, len(values)):
             if not values[i] > values[i - 1]:
-                raise ProfileError(f"{path}.values: must be strictly increasing, got {values!r}"
+                raise ConfigError(f"{path}.values: must be strictly increasing, got {values!r}"
                                    f" ({values[i]!r} at [{i}] follows {values[i - 1]!r})")
         out = tuple(values)
     elif {"from", "to", "num"} & set(grid):
@@ -204,24 +188,24 @@ def _grid_values(path: str, grid: Any, parameter: str) -> tuple:
         missing = {"step", "first", "last"} - set(grid)
         extra = set(grid) - {"step", "first", "last"}
         if missing or extra:
-            raise ProfileError(f"{path}: needs exactly step, first, last (missing "
+            raise ConfigError(f"{path}: needs exactly step, first, last (missing "
                                f"{sorted(missing)}, unknown {sorted(extra)})")
         step, first, last = grid["step"], grid["first"], grid["last"]
         if isinstance(step, bool) or not isinstance(step, (int, float)) or not step > 0:
-            raise ProfileError(f"{path}.step: expected a number > 0, got {step!r}")
+            raise ConfigError(f"{path}.step: expected a number > 0, got {step!r}")
         for name, k in (("first", first), ("last", last)):
             if isinstance(k, bool) or not isinstance(k, int):
-                raise ProfileError(f"{path}.{name}: expected an integer, got {k!r}")
+                raise ConfigError(f"{path}.{name}: expected an integer, got {k!r}")
         if last < first:
-            raise ProfileError(f"{path}.last: must be >= first ({first}), got {last}")
+            raise ConfigError(f"{path}.last: must be >= first ({first}), got {last}")
         out = tuple(k * step for k in range(first, last + 1))
     if parameter == "n_modes":
         bad = [v for v in out if not isinstance(v, int)]
         if bad:
-            raise ProfileError(f"{path}: n_modes values must be integers, got {bad[0]!r}")
+            raise ConfigError(f"{path}: n_modes values must be integers, got {bad[0]!r}")
     keys = [format_number(v) for v in out]
     if len(set(keys)) != len(keys):
-        raise ProfileError(f"{path}: values repeat")
+        raise ConfigError(f"{path}: values repeat")
     return out
 
 
@@ -230,61 +214,61 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
     """Validate one study; every error names the config field."""
     here = f"{path}.{name}"
     if not isinstance(spec, Mapping):
-        raise ProfileError(f"{here}: expected a mapping")
+        raise ConfigError(f"{here}: expected a mapping")
     for key in spec:
         if key not in STUDY_KEYS:
-            raise ProfileError(f"{here}.{key}: unknown key (allowed: {sorted(STUDY_KEYS)})")
+            raise ConfigError(f"{here}.{key}: unknown key (allowed: {sorted(STUDY_KEYS)})")
     for key in ("profile", "parameter", "grid", "omegas"):
         if key not in spec:
-            raise ProfileError(f"{here}.{key}: missing")
+            raise ConfigError(f"{here}.{key}: missing")
     parameter = spec["parameter"]
     if parameter not in OVERRIDABLE or parameter == "omega":
-        raise ProfileError(f"{here}.parameter: must be one of "
+        raise ConfigError(f"{here}.parameter: must be one of "
                            f"{[p for p in OVERRIDABLE if p != 'omega']}, got {parameter!r}")
     try:
         profile = load_profile(spec["profile"])
     except ProfileError as err:
-        raise ProfileError(f"{here}.profile: {err}") from None
+        raise ConfigError(f"{here}.profile: {err}") from None
     if not isinstance(spec.get("options") or {}, Mapping):
-        raise ProfileError(f"{here}.options: expected a mapping of option -> value "
+        raise ConfigError(f"{here}.options: expected a mapping of option -> value "
                            f"(see `cvbvs profile fields`), got {spec['options']!r}")
     options = dict(spec.get("options") or {})
     if options:
         try:
             profile = profile.replace(options=options)
         except ProfileError as err:  # "profile.options.x: ..." -> "studies.s.options.x: ..."
-            raise ProfileError(f"{here}.{str(err).removeprefix('profile.')}") from None
+            raise ConfigError(f"{here}.{str(err).removeprefix('profile.')}") from None
     values = _grid_values(f"{here}.grid", spec["grid"], parameter)
     omegas = spec["omegas"]
     if isinstance(omegas, Mapping):  # a grid of omegas: a map's rows
         omegas = list(_grid_values(f"{here}.omegas", omegas, "omega"))
     if not isinstance(omegas, list) or not omegas:
-        raise ProfileError(f"{here}.omegas: expected a non-empty list of numbers")
+        raise ConfigError(f"{here}.omegas: expected a non-empty list of numbers")
     for i, w in enumerate(omegas):
         if isinstance(w, bool) or not isinstance(w, (int, float)) or not w > 0:
-            raise ProfileError(f"{here}.omegas[{i}]: expected a number > 0, got {w!r}")
+            raise ConfigError(f"{here}.omegas[{i}]: expected a number > 0, got {w!r}")
     for key in ("fixed", "settings"):
         if not isinstance(spec.get(key) or {}, Mapping):
-            raise ProfileError(f"{here}.{key}: expected a mapping, got {spec[key]!r}")
+            raise ConfigError(f"{here}.{key}: expected a mapping, got {spec[key]!r}")
     fixed = dict(spec.get("fixed") or {})
     for key in fixed:
         if key not in OVERRIDABLE or key in ("omega", parameter):
-            raise ProfileError(f"{here}.fixed.{key}: not a fixed parameter of this study "
+            raise ConfigError(f"{here}.fixed.{key}: not a fixed parameter of this study "
                                f"(allowed: {[p for p in OVERRIDABLE if p not in ('omega', parameter)]})")
     settings = {**global_settings, **(spec.get("settings") or {})}
     for key in settings:
         if key not in SETTING_NAMES:
-            raise ProfileError(f"{here}.settings.{key}: unknown run setting "
+            raise ConfigError(f"{here}.settings.{key}: unknown run setting "
                                f"(allowed: {list(SETTING_NAMES)})")
     try:
         run_settings = RunSettings(**settings)
     except ProfileError as err:
-        raise ProfileError(f"{here}.{err}") from None
+        raise ConfigError(f"{here}.{err}") from None
     # Every point's parameters must be valid; checking the grid's ends and each omega
     # catches range errors (b outside [0, 1], mu <= 0 ...) before any job starts, and a step
     # too long for the method's stability (cheap linear algebra: no job runs for it).
     if run_settings.steps_per_period < MIN_STEPS_PER_PERIOD:
-        raise ProfileError(f"{here}.settings.steps_per_period: must be >= "
+        raise ConfigError(f"{here}.settings.steps_per_period: must be >= "
                            f"{MIN_STEPS_PER_PERIOD} (the forcing period must be resolved), "
                            f"got {run_settings.steps_per_period}")
     for w in omegas:
@@ -293,26 +277,26 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
                 coeffs = coefficients(profile, **{**fixed, "omega": w, parameter: v})
             except ProfileError as err:
                 where = "fixed" if str(err).split(":")[0] in fixed else "grid"
-                raise ProfileError(f"{here}.{where}: {err}") from None
+                raise ConfigError(f"{here}.{where}: {err}") from None
             problem = steps_problem(assemble(coeffs), run_settings.method,
                                     run_settings.steps_per_period)
             if problem:
-                raise ProfileError(f"{here}.settings.steps_per_period: at omega={w}, "
+                raise ConfigError(f"{here}.settings.steps_per_period: at omega={w}, "
                                    f"{parameter}={format_number(v)}: {problem}")
     batch = spec.get("batch", 1)
     if isinstance(batch, bool) or not isinstance(batch, int) or batch < 1:
-        raise ProfileError(f"{here}.batch: expected an integer >= 1 (values per job), "
+        raise ConfigError(f"{here}.batch: expected an integer >= 1 (values per job), "
                            f"got {batch!r}")
     continuation = spec.get("continuation")
     if continuation is not None:
         if continuation not in CONTINUATION:
-            raise ProfileError(f"{here}.continuation: must be one of {list(CONTINUATION)}, "
+            raise ConfigError(f"{here}.continuation: must be one of {list(CONTINUATION)}, "
                                f"got {continuation!r}")
         if parameter == "n_modes":
-            raise ProfileError(f"{here}.continuation: n_modes changes the state's size, so a "
+            raise ConfigError(f"{here}.continuation: n_modes changes the state's size, so a "
                                f"value cannot start from the last one's state")
     if not isinstance(spec.get("map", False), bool):
-        raise ProfileError(f"{here}.map: must be true or false, got {spec['map']!r}")
+        raise ConfigError(f"{here}.map: must be true or false, got {spec['map']!r}")
     return Study(name=name, profile=str(spec["profile"]), parameter=parameter, values=values,
                  omegas=tuple(omegas), fixed=fixed, settings=settings,
                  description=str(spec.get("description", "")), options=options,
@@ -332,37 +316,31 @@ def load_studies(config: Mapping[str, Any]) -> dict[str, Study]:
     are returned, so the pipeline runs just them.
     """
     if not isinstance(config, Mapping):
-        raise ProfileError(f"config: expected a mapping, got {type(config).__name__}")
-    for key in config:
-        if key not in CONFIG_KEYS:
-            raise ProfileError(f"{key}: unknown top-level key (allowed: {list(CONFIG_KEYS)})")
-    kernel = config.get("kernel", "aot")
-    if kernel not in KERNELS:
-        raise ProfileError(f"kernel: must be one of {list(KERNELS)}, got {kernel!r}")
+        raise ConfigError(f"config: expected a mapping, got {type(config).__name__}")
     global_settings = config.get("settings") or {}
     if not isinstance(global_settings, Mapping):
-        raise ProfileError(f"settings: expected a mapping of run settings "
+        raise ConfigError(f"settings: expected a mapping of run settings "
                            f"(allowed: {list(SETTING_NAMES)}), got {global_settings!r}")
     studies = config.get("studies")
     if not isinstance(studies, Mapping) or not studies:
-        raise ProfileError("studies: expected a non-empty mapping of study name -> study")
+        raise ConfigError("studies: expected a non-empty mapping of study name -> study")
     out: dict[str, Study] = {}
     for name, spec in studies.items():
         study = load_study(name, spec, dict(global_settings))
         for s in continuation_pair(study) if study.continuation == "both" else (study,):
             if s.name in out or s.name in studies and s is not study:
-                raise ProfileError(f"studies.{name}.continuation: makes a study {s.name!r}, "
+                raise ConfigError(f"studies.{name}.continuation: makes a study {s.name!r}, "
                                    f"which is configured too: rename one")
             out[s.name] = s
     only = config.get("only")
     if only is None:
         return out
     if not isinstance(only, list) or not only or not all(isinstance(n, str) for n in only):
-        raise ProfileError(f"only: expected a non-empty list of study names (one of "
+        raise ConfigError(f"only: expected a non-empty list of study names (one of "
                            f"{list(studies)}), got {only!r}")
     for i, name in enumerate(only):
         if name not in studies:
-            raise ProfileError(f"only[{i}]: unknown study {name!r} (one of {list(studies)})")
+            raise ConfigError(f"only[{i}]: unknown study {name!r} (one of {list(studies)})")
     # a continuation pair is selected by its configured name
     return {n: s for n, s in out.items()
             if n in only or (s.continuation and n.rsplit("-", 1)[0] in only)}

@@ -1,7 +1,7 @@
 """The Galerkin-discretised CVBVS (Eq. 7) as matrices and arrays, and its linearisation.
 
 Coordinates q = (y1, y2, y_b1 .. y_bn), m = n + 2 of them; the state is z = (q, q').
-In the force unit F* (see :mod:`cvbvs.dimensionless`) the equations read
+In the force unit F* (see :mod:`cvbvs.model.dimensionless`) the equations read
 
     M q'' + C q' + K q + g(q, q') = f_static + f_dyn sin(omega_tau tau)
 

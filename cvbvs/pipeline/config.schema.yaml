@@ -1,7 +1,10 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >-
-  cvbvs pipeline configuration. Checked with snakemake.utils.validate before any job starts;
-  cvbvs.studies.load_studies then checks every value against the model (ranges, names).
+  cvbvs pipeline configuration: the one gate (cvbvs.pipeline.config.check_config), checked
+  with jsonschema before any job starts, its defaults applied.  Only what needs the model
+  (profiles and their options, derived positions, step stability, names of `only`) is then
+  checked in code (cvbvs.pipeline.studies).  Keys are listed in the order error messages
+  name them.
 type: object
 additionalProperties: false
 required: [studies]
@@ -18,7 +21,7 @@ properties:
     minItems: 1
     items: {type: string}
   settings:
-    description: run settings of every point (cvbvs.simulate.RunSettings)
+    description: run settings of every point (cvbvs.solve.simulate.RunSettings)
     $ref: "#/$defs/settings"
     default: {}
   studies:
@@ -59,7 +62,9 @@ $defs:
       dense_per_period: {type: integer, minimum: 1}
       dense_periods: {type: [integer, "null"], minimum: 0}
       method: {type: string, enum: [etdrk4, rk4]}
-      initial: {type: string, enum: [static, zero]}
+      initial: {type: string, enum: [static, zero, given]}
+      initial_state: {type: array, minItems: 1, items: {type: number},
+                      description: the start state z0 when initial is given}
       poincare_phase: {type: number, minimum: 0, exclusiveMaximum: 1}
       bound: {type: number, exclusiveMinimum: 0}
       lyapunov: {type: boolean}
@@ -68,17 +73,9 @@ $defs:
     additionalProperties: false
     required: [profile, parameter, grid, omegas]
     properties:
-      description: {type: string}
-      profile: {type: string, description: built-in profile name or YAML path}
-      parameter: {type: string, enum: [kbN, kbL, mu, fp, f0, b, x0, dx, n_modes]}
-      grid: {$ref: "#/$defs/grid"}
-      omegas:
-        oneOf:
-          - {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
-          - {$ref: "#/$defs/grid"}
-      batch: {type: integer, minimum: 1, description: values per job}
+      batch: {type: integer, minimum: 1, default: 1, description: values per job}
       continuation: {type: string, enum: [up, down, both]}
-      map: {type: boolean, description: draw a regime map over omegas x values}
+      description: {type: string, default: ""}
       fixed:
         type: object
         additionalProperties: false
@@ -92,8 +89,16 @@ $defs:
           x0: {type: number, minimum: 0, maximum: 1}
           dx: {type: number, minimum: -1, maximum: 1}
           n_modes: {type: integer, minimum: 1}
+      grid: {$ref: "#/$defs/grid"}
+      map: {type: boolean, default: false, description: draw a regime map over omegas x values}
+      omegas:
+        oneOf:
+          - {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+          - {$ref: "#/$defs/grid"}
       options:
         description: options over the profile's (see `cvbvs profile fields`)
         type: object
         additionalProperties: {type: string}
+      parameter: {type: string, enum: [kbN, kbL, mu, fp, f0, b, x0, dx, n_modes]}
+      profile: {type: string, description: built-in profile name or YAML path}
       settings: {$ref: "#/$defs/settings"}

@@ -6,7 +6,7 @@ hysteresis appear when an upward and a downward sweep are overlaid.  Without con
 each point starts from the settings' initial state, exactly as a job of its own would, so a
 batch gives the same numbers as separate jobs (tests/test_sweep.py checks this).
 
->>> from cvbvs.sweep import sweep
+>>> from cvbvs.solve.sweep import sweep
 >>> chain = sweep("literal", [{"kbN": 1e12, "omega": 1.95}, {"kbN": 1.1e12, "omega": 1.95}],
 ...               transient_periods=20, sampled_periods=10, continuation=True)
 >>> [(r.status, r.continued_from is not None) for r in chain]
@@ -17,9 +17,9 @@ from __future__ import annotations
 
 from typing import Any, Iterable, Iterator
 
-from .dimensionless import coefficients
-from .model import assemble
-from .profile import Profile, load_profile
+from ..model.dimensionless import coefficients
+from ..model.system import assemble
+from ..model.profile import Profile, load_profile
 from .simulate import Result, RunSettings, run
 
 

@@ -1,4 +1,4 @@
-"""Fixed-step integration of a :class:`~cvbvs.model.System`, compiled with numba.
+"""Fixed-step integration of a :class:`~cvbvs.model.system.System`, compiled with numba.
 
 The step is h = T / steps_per_period with T = 2 pi / omega_tau, and the time of step s is
 tau0 + s * h computed from the integer s (never accumulated), so a Poincare sample is taken
@@ -53,10 +53,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import aot
-from .model import System
+from ..model.system import System
 
 METHODS = ("etdrk4", "rk4")
-STATUS_OK = 0  # must equal cvbvs.kernels.STATUS_OK (kept here so numba need not be imported)
+STATUS_OK = 0  # must equal cvbvs.solve.kernels.STATUS_OK (kept here so numba need not be imported)
 STATUS_UNBOUNDED = 1
 
 
@@ -65,7 +65,7 @@ def kernel():
     """The integration kernel: the ahead-of-time build if one matches the source, else JIT.
 
     Returns (function, "aot" or "jit").  The ahead-of-time module is looked for in
-    $CVBVS_AOT_DIR (see :mod:`cvbvs.aot`).
+    $CVBVS_AOT_DIR (see :mod:`cvbvs.solve.aot`).
     """
     module = aot.load()
     if module is not None:
@@ -76,7 +76,7 @@ def kernel():
 
 
 def integrate_steps(*args):
-    """Run the chosen kernel (see :func:`cvbvs.kernels.integrate_steps` for the arguments)."""
+    """Run the chosen kernel (see :func:`cvbvs.solve.kernels.integrate_steps` for the arguments)."""
     return kernel()[0](*args)
 
 

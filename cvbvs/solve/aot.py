@@ -1,11 +1,11 @@
-"""Ahead-of-time compilation of :mod:`cvbvs.kernels`, and loading the compiled module.
+"""Ahead-of-time compilation of :mod:`cvbvs.solve.kernels`, and loading the compiled module.
 
 A sweep runs one short process per parameter value.  Importing numba and loading its cache
 costs such a process about 0.5-0.75 s, more than the physics of a value, so the pipeline
-compiles the kernels once (``python -m cvbvs.aot DIR``) into an ordinary extension module
+compiles the kernels once (``python -m cvbvs.solve.aot DIR``) into an ordinary extension module
 that needs only numpy at run time.  The module's name carries a hash of the kernel source, so
 an edited kernel is never served by a stale build: :func:`load` then returns None and
-:mod:`cvbvs.integrate` falls back to numba's JIT.
+:mod:`cvbvs.solve.integrate` falls back to numba's JIT.
 
 numba.pycc is deprecated (numba 0.57+) but still works; the JIT fallback keeps every path
 usable if it goes away.
@@ -20,7 +20,7 @@ import os
 import sys
 from pathlib import Path
 
-#: Signature of the exported kernel (must match cvbvs.kernels.integrate_steps).
+#: Signature of the exported kernel (must match cvbvs.solve.kernels.integrate_steps).
 SIGNATURE = (
     "void(f8[::1], i8, i8, f8, f8, f8, i8, f8[:, :, ::1], f8[::1], f8[::1], f8[::1], f8[::1], "
     "i8[::1], i8[::1], i8[::1], i8[::1], f8[::1], i8, i8, f8[:, ::1], i8, i8, f8[:, ::1], f8, "
@@ -72,7 +72,6 @@ def build(directory: str | os.PathLike) -> Path:
         from numba.pycc import CC
 
     from . import kernels
-
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     cc = CC(module_name())
@@ -88,5 +87,5 @@ def build(directory: str | os.PathLike) -> Path:
 
 if __name__ == "__main__":
     if len(sys.argv) != 2:
-        sys.exit("usage: python -m cvbvs.aot OUTPUT_DIR")
+        sys.exit("usage: python -m cvbvs.solve.aot OUTPUT_DIR")
     print(build(sys.argv[1]))

@@ -1,23 +1,25 @@
 """The light per-value file of a sweep job (.npz): written with numpy only, so that a job
-imports neither xarray nor netCDF4; :func:`cvbvs.dataset.study_dataset` gathers them.
+imports neither xarray nor netCDF4; :func:`cvbvs.pipeline.gather.study_dataset` gathers them.
 """
 
 from __future__ import annotations
 
 import json
 import os
-import re
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from .paths import regenerate_command
+
 POINT_ARRAYS = ("poincare", "dense", "poincare_time", "dense_time", "q_static", "log_growth")
 
 
-def write_point_npz(result, path: str | os.PathLike, spec: str = "") -> Path:
-    """Write one sweep value atomically.  ``spec`` is the job's JSON description."""
-    from .model import static_equilibrium
+def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
+    """Write one sweep value atomically.  ``job`` is the point's job as JSON
+    (:meth:`cvbvs.pipeline.jobs.PointJob.to_json`); it is stored as the metadata's "spec"."""
+    from ..model.system import static_equilibrium
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -30,7 +32,7 @@ def write_point_npz(result, path: str | os.PathLike, spec: str = "") -> Path:
         "coefficients": result.coeffs.to_dict(),
         "omega_tau": float(result.system.omega_tau),
         "kernel_seconds": float(result.wall_time),
-        "spec": spec,
+        "spec": job,  # the key of the file format, kept: the point's job
         "continued_from": result.continued_from,
     }
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
@@ -65,28 +67,6 @@ class PointFileError(ValueError):
         super().__init__("\n".join(lines))
 
 
-def _quote(path) -> str:
-    import shlex
-
-    return shlex.quote(str(path))
-
-
-def regenerate_command(paths: list, output: str | None = None) -> str:
-    """The shell command that recomputes these per-value files and everything after them.
-
-    Snakemake recreates a missing file only when something downstream must run, so the
-    command also forces the job that reads them (``output``: the study dataset).  A file of a
-    batch (``.../b0000/<key>.npz``) is remade by rerunning its batch: its directory goes."""
-    targets = []
-    for p in map(Path, paths):
-        batch = p.parent if re.fullmatch(r"b\d+", p.parent.name) else None
-        target = _quote(batch if batch is not None else p)
-        if target not in targets:
-            targets.append(target)
-    command = f"rm -rf {' '.join(targets)} && snakemake -j2"
-    return f"{command} --forcerun {_quote(output)}" if output else command
-
-
 def read_point_npz(path: str | os.PathLike) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
     """The arrays and metadata of one per-value file.
 
@@ -115,7 +95,7 @@ def read_point_npz(path: str | os.PathLike) -> tuple[dict[str, np.ndarray], dict
 def check_point_shapes(arrays: dict[str, np.ndarray], meta: dict[str, Any],
                        settings: dict[str, Any]) -> str | None:
     """Why a file does not fit its study's run settings (None if it does)."""
-    from .simulate import RunSettings
+    from ..solve.simulate import RunSettings
 
     expected = RunSettings(**settings)
     try:

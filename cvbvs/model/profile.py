@@ -272,8 +272,8 @@ def _validate_options(path: str, given: Mapping[str, Any]) -> dict[str, str]:
 
 
 def builtin_profiles() -> list[str]:
-    """Names of the profiles shipped in ``cvbvs/profiles``."""
-    folder = resources.files("cvbvs") / "profiles"
+    """Names of the profiles shipped in ``cvbvs/model/profiles``."""
+    folder = resources.files("cvbvs.model") / "profiles"
     return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
 
 
@@ -285,7 +285,7 @@ def load_profile(name_or_path: str | Path | Mapping[str, Any]) -> Profile:
         return Profile.from_dict(copy.deepcopy(dict(name_or_path)))
     text_path = str(name_or_path)
     if text_path in builtin_profiles():
-        text = (resources.files("cvbvs") / "profiles" / f"{text_path}.yaml").read_text()
+        text = (resources.files("cvbvs.model") / "profiles" / f"{text_path}.yaml").read_text()
         source = f"profile {text_path!r}"
     else:
         path = Path(text_path)

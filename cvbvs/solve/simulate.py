@@ -14,13 +14,13 @@ from typing import Any, Callable
 
 import numpy as np
 
-from .dimensionless import OVERRIDABLE, Coefficients, coefficients
+from ..model.dimensionless import OVERRIDABLE, Coefficients, coefficients
 from .integrate import METHODS, STATUS_OK, Stepper, integrate_steps, kernel_arguments
-from .model import System, assemble, static_equilibrium
-from .profile import Profile, ProfileError, load_profile
+from ..model.system import System, assemble, static_equilibrium
+from ..model.profile import Profile, ProfileError, load_profile
 
 #: Steps per forcing period of the default method.  Chosen by measurement
-#: (benchmarks/integrators.py): see the module docstring of cvbvs.integrate.
+#: (benchmarks/integrators.py): see the module docstring of cvbvs.solve.integrate.
 DEFAULT_STEPS_PER_PERIOD = 512
 
 

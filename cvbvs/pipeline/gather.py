@@ -1,0 +1,165 @@
+"""Gathering one study's per-value files (:mod:`cvbvs.pipeline.pointfile`) into one dataset
+per omega, in the layout of :mod:`cvbvs.pipeline.dataset`."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+import numpy as np
+
+from .dataset import PARAMETERS, STUDY_VARIABLES, VARIABLES, _attrs, dof_names, provenance
+
+
+def read_study_points(paths: list, study: dict[str, Any]) -> list:
+    """Every per-value file of a study, checked; one :class:`~cvbvs.pipeline.pointfile.PointFileError`
+    names every file that is truncated, corrupt or does not fit the study's settings, with
+    the command that regenerates them."""
+    from .pointfile import PointFileError, check_point_shapes, read_point_npz
+
+    records, problems = [], {}
+    for path in paths:
+        try:
+            arrays, meta = read_point_npz(path)
+        except PointFileError as err:
+            problems.update(err.problems)
+            continue
+        why = check_point_shapes(arrays, meta, study["settings"]) if "settings" in study \
+            else None
+        if why:
+            problems[str(path)] = why
+            continue
+        records.append((arrays, meta))
+    if problems:
+        raise PointFileError(problems)
+    if not records:
+        raise ValueError("study_dataset: no per-value files")
+    return records
+
+
+def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray.Dataset":
+    """Gather one study's per-value files (one omega) into a Dataset along ``parameter``.
+
+    Values are sorted so the coordinate is monotonic.  Values with fewer modes (a convergence
+    study) are padded with NaN up to the largest n.
+    """
+    import xarray as xr
+
+    records = read_study_points(paths, study)
+    values = [meta["overrides"][parameter] for _, meta in records]
+    order = np.argsort(values, kind="stable")
+    records = [records[i] for i in order]
+    values = [values[i] for i in order]
+    n_max = max(meta["coefficients"]["n_modes"] for _, meta in records)
+    m_max = n_max + 2
+
+    def stack(name, split):  # split: "q" or "v" half of the state
+        out = []
+        for arrays, meta in records:
+            z = arrays[name]
+            m = meta["coefficients"]["n_modes"] + 2
+            part = z[:, :m] if split == "q" else z[:, m:]
+            padded = np.full((z.shape[0], m_max), np.nan)
+            padded[:, :m] = part
+            out.append(padded)
+        return np.stack(out)
+
+    def per_value(key):
+        return np.array([meta[key] for _, meta in records], dtype=float)
+
+    q_dense = stack("dense", "q")
+    n_periods = records[0][0]["poincare"].shape[0]
+    growth = np.full((len(records), n_periods), np.nan)
+    for i, (arrays, _) in enumerate(records):
+        g = arrays["log_growth"]
+        growth[i, :g.size] = g
+    with np.errstate(all="ignore"):
+        lyap = np.where(np.isfinite(growth).all(axis=1), growth.mean(axis=1), np.nan)
+    ok = np.array([meta["status"] == "ok" for _, meta in records])
+    x = np.array(values)
+    coeffs = [meta["coefficients"] for _, meta in records]
+    phi = {loc: np.stack([_modes_at(c, loc, n_max) for c in coeffs]) for loc in
+           ("midspan", "vehicle", "exciter")}
+    n_modes = [c["n_modes"] for c in coeffs]
+    with np.errstate(all="ignore"):
+        ds = xr.Dataset(
+            {
+                "poincare_displacement": ((parameter, "period", "dof"), stack("poincare", "q")),
+                "poincare_velocity": ((parameter, "period", "dof"), stack("poincare", "v")),
+                "displacement": ((parameter, "time", "dof"), q_dense),
+                "velocity": ((parameter, "time", "dof"), stack("dense", "v")),
+                "yb_midspan": ((parameter, "time"), _modal_sum(q_dense, phi["midspan"], n_modes)),
+                "yb_vehicle": ((parameter, "time"), _modal_sum(q_dense, phi["vehicle"], n_modes)),
+                "yb_exciter": ((parameter, "time"), _modal_sum(q_dense, phi["exciter"], n_modes)),
+                "q_static": ((parameter, "dof"), np.stack([
+                    np.pad(a["q_static"], (0, m_max - a["q_static"].size),
+                           constant_values=np.nan) for a, _ in records])),
+                "status": (parameter, np.where(ok, 0, 1).astype(np.int8)),
+                "stopped_at_period": (parameter, np.array(
+                    [np.nan if m["stopped_at_period"] is None else m["stopped_at_period"]
+                     for _, m in records])),
+                "continued_from": (parameter, np.array(
+                    [np.nan if m.get("continued_from") is None else m["continued_from"][parameter]
+                     for _, m in records], dtype=float)),
+                "omega_tau": (parameter, per_value("omega_tau")),
+                "displacement_min": ((parameter, "dof"), np.nanmin(q_dense, axis=1)),
+                "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
+                "lyapunov_log_growth": ((parameter, "period"), growth),
+                "lyapunov_per_period": (parameter, lyap),
+                "lyapunov_per_tau": (parameter, lyap * per_value("omega_tau") / (2 * np.pi)),
+            },
+            coords={
+                parameter: (parameter, x),
+                "dof": ("dof", dof_names(n_max)),
+                "period": ("period", np.arange(records[0][0]["poincare"].shape[0])),
+                "time": ("time", np.arange(q_dense.shape[1])),
+                "poincare_time": ((parameter, "period"),
+                                  np.stack([a["poincare_time"] for a, _ in records])),
+                "dense_time": ((parameter, "time"),
+                               np.stack([a["dense_time"] for a, _ in records])),
+            },
+        )
+    for name in ds.variables:
+        if name in VARIABLES:
+            ds[name].attrs.update(_attrs(name))
+        elif name in STUDY_VARIABLES:
+            long_name, units = STUDY_VARIABLES[name]
+            ds[name].attrs.update(long_name=long_name, units=units)
+    long_name, units = PARAMETERS[parameter]
+    ds[parameter].attrs.update(long_name=long_name, units=units)
+    ds["time"].attrs.update(long_name="index of the dense sample", units="1")
+    ds["dense_time"].attrs.update(_attrs("time"))
+    ds["status"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
+                              flag_meanings="ok unbounded")
+    first = records[0][1]
+    ds.attrs.update({
+        "title": f"cvbvs study {study.get('name', '')}: {parameter} sweep",
+        "Conventions": "CF-1.8",
+        "study": json.dumps(study),
+        "parameter": parameter,
+        "omega": float(first["overrides"]["omega"]),
+        "profile": first["profile"],
+        "settings": json.dumps(first["settings"]),
+        "coefficients_first_value": json.dumps(first["coefficients"]),
+        # wall time, per value in the order of the coordinate: an attribute, not a data
+        # variable, because it differs between identical runs (the data must not)
+        "kernel_seconds": per_value("kernel_seconds"),
+        **provenance(),
+    })
+    return ds
+
+
+def _modes_at(coeffs: dict[str, Any], where: str, n_max: int) -> np.ndarray:
+    x = {"midspan": 0.5, "vehicle": coeffs["b"], "exciter": coeffs["x0"]}[where]
+    n = coeffs["n_modes"]
+    phi = np.zeros(n_max)
+    phi[:n] = np.sin(np.pi * x * np.arange(1, n + 1))
+    return phi
+
+
+def _modal_sum(q_dense: np.ndarray, phi: np.ndarray, n_modes: list[int]) -> np.ndarray:
+    """sum_r phi_r(x) y_br over each value's own modes (the NaN padding is left out)."""
+    out = np.empty(q_dense.shape[:2])
+    for i, n in enumerate(n_modes):
+        out[i] = q_dense[i, :, 2:2 + n] @ phi[i, :n]
+    return out

@@ -1,0 +1,102 @@
+"""The jobs of the pipeline, typed: a :class:`PointJob` (one parameter point) and a
+:class:`BatchJob` (several points of one study and omega in one process).
+
+A job's JSON (:meth:`to_json`, canonical: sorted keys) is everything that determines its
+results: the workflow passes it to ``cvbvs point --job`` / ``cvbvs batch --job`` and uses it
+as the rule's parameters, so a change of any of it -- and nothing else -- reruns the job.
+The command line reads it back with :meth:`from_json` and runs it; there is no other route
+from the config to the kernel.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field, replace
+from typing import Any, Callable, Iterator
+
+
+@dataclass(frozen=True)
+class PointJob:
+    profile: str  #: built-in profile name or YAML path
+    overrides: dict = field(default_factory=dict)  #: dimensionless parameters (omega, kbN ..)
+    settings: dict = field(default_factory=dict)  #: fields of RunSettings
+    options: dict = field(default_factory=dict)  #: over the profile's options
+
+    def to_json(self) -> str:
+        job = {"profile": self.profile, "overrides": self.overrides, "settings": self.settings}
+        if self.options:
+            job["options"] = self.options
+        return json.dumps(job, sort_keys=True)
+
+    @classmethod
+    def from_json(cls, text: str) -> "PointJob":
+        job = json.loads(text)
+        return cls(profile=job["profile"], overrides=dict(job.get("overrides") or {}),
+                   settings=dict(job.get("settings") or {}),
+                   options=dict(job.get("options") or {}))
+
+    def updated(self, overrides: dict | None = None, settings: dict | None = None) -> "PointJob":
+        """This job with some overrides and settings replaced (the command line's --set)."""
+        return replace(self, overrides={**self.overrides, **(overrides or {})},
+                       settings={**self.settings, **(settings or {})})
+
+    def run(self, progress: Callable[[float], None] | None = None):
+        """Simulate the point; returns its :class:`~cvbvs.solve.simulate.Result`."""
+        from ..solve.simulate import RunSettings, simulate
+
+        return simulate(_profile(self.profile, self.options), RunSettings(**self.settings),
+                        progress=progress, **self.overrides)
+
+
+@dataclass(frozen=True)
+class BatchJob:
+    profile: str
+    settings: dict
+    points: tuple  #: ((key, overrides), ...) in run order
+    continuation: bool = False  #: each point starts from the previous point's final state
+    options: dict = field(default_factory=dict)
+
+    @classmethod
+    def from_points(cls, points) -> "BatchJob":
+        """The batch of these :class:`~cvbvs.pipeline.studies.Point` (one study and omega)."""
+        first = points[0]
+        return cls(profile=first.profile, settings=first.settings,
+                   points=tuple((p.key, p.overrides) for p in points),
+                   continuation=first.continues, options=first.options)
+
+    def to_json(self) -> str:
+        job = {"profile": self.profile, "settings": self.settings,
+               "continuation": self.continuation,
+               "points": [{"key": k, "overrides": ov} for k, ov in self.points]}
+        if self.options:
+            job["options"] = self.options
+        return json.dumps(job, sort_keys=True)
+
+    @classmethod
+    def from_json(cls, text: str) -> "BatchJob":
+        job = json.loads(text)
+        return cls(profile=job["profile"], settings=dict(job.get("settings") or {}),
+                   points=tuple((p["key"], p["overrides"]) for p in job["points"]),
+                   continuation=bool(job.get("continuation", False)),
+                   options=dict(job.get("options") or {}))
+
+    def point_job(self, overrides: dict) -> PointJob:
+        """The job one of its points would be on its own (the provenance of its file)."""
+        return PointJob(self.profile, overrides, self.settings, self.options)
+
+    def run(self) -> Iterator[tuple[str, PointJob, Any]]:
+        """(key, the point's own job, its Result) for each point, in run order."""
+        from ..solve.simulate import RunSettings
+        from ..solve.sweep import sweep
+
+        results = sweep(_profile(self.profile, self.options), [ov for _, ov in self.points],
+                        RunSettings(**self.settings), continuation=self.continuation)
+        for (key, overrides), result in zip(self.points, results):
+            yield key, self.point_job(overrides), result
+
+
+def _profile(name: str, options: dict):
+    from ..model.profile import load_profile
+
+    profile = load_profile(name)
+    return profile.replace(options=options) if options else profile
