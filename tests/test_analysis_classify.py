@@ -146,7 +146,7 @@ DUFFING = [(0.20, "period-1"), (0.28, "period-2"), (0.29, "period-4"), (0.37, "p
 
 @pytest.fixture(scope="module")
 def duffing_runs():
-    from cvbvs.analysis.systems import duffing, forced_run
+    from systems import duffing, forced_run
 
     return {g: forced_run(duffing(0.3, -1.0, 1.0, g, 1.2, 192), [1.0, 0.0],
                           transient_periods=300, sampled_periods=N, dense_periods=120,
@@ -171,7 +171,7 @@ def test_duffing_sequence(duffing_runs, gamma, expected):
 
 
 def test_duffing_short_transient_is_flagged():
-    from cvbvs.analysis.systems import duffing, forced_run
+    from systems import duffing, forced_run
 
     run = forced_run(duffing(0.3, -1.0, 1.0, 0.28, 1.2, 192), [0.0, 0.0], transient_periods=3,
                      sampled_periods=N, dense_periods=120, dense_per_period=16)

@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from cvbvs.analysis.lyapunov import benettin, from_log_growth
-from cvbvs.analysis.systems import LORENZ_LAMBDA1, duffing, lorenz, vanderpol
+from benettin import benettin
+from cvbvs.analysis.lyapunov import from_log_growth
+from systems import LORENZ_LAMBDA1, duffing, lorenz, vanderpol
 
 
 def test_linear_system_exact_exponents():

@@ -77,7 +77,7 @@ def test_lines_on_noise_are_found_above_the_floor():
 def test_chaotic_duffing_record_is_continuous_and_periodic_ones_are_not():
     # Duffing delta=0.3, alpha=-1, beta=1, omega=1.2 (Jordan & Smith 2007, Ch. 13; checked in
     # cvbvs.analysis.systems): gamma = 0.5 chaotic, 0.28 period-2
-    from cvbvs.analysis.systems import duffing, forced_run
+    from systems import duffing, forced_run
 
     kw = dict(transient_periods=300, sampled_periods=P, dense_periods=P, dense_per_period=S)
     chaos = forced_run(duffing(0.3, -1, 1, 0.50, 1.2, 192), [1.0, 0.0], **kw)

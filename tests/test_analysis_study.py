@@ -20,7 +20,7 @@ EXPECTED = ["period-1", "period-2", "period-4", "chaotic", "period-2", "unbounde
 
 def duffing_study(with_lyapunov: bool):
     """A dataset with the variables, dims and attributes of cvbvs.pipeline.gather.study_dataset."""
-    from cvbvs.analysis.systems import duffing, forced_run
+    from systems import duffing, forced_run
 
     pd, pv, dd, dv, growth = [], [], [], [], []
     for g in GAMMAS[:-1]:

@@ -2,19 +2,20 @@
 Tables 2-5.
 
 Every analysis takes arrays or datasets, never the CVBVS model, so each one is validated on
-systems with known answers (Lorenz, forced Duffing, forced van der Pol, synthetic signals):
+systems with known answers (Lorenz, forced Duffing, forced van der Pol, synthetic signals;
+their integrator and the general Benettin algorithm are test code, in tests/):
 
 * :mod:`.spectrum` -- amplitude spectrum and main frequency components (f/3, 2f, 5f/2, ...);
 * :mod:`.classify` -- period-k / quasi-periodic / chaotic / unbounded / transient / undecided;
-* :mod:`.lyapunov` -- Benettin's largest Lyapunov exponent(s) against an ``advance`` callable;
-* :mod:`.ode`, :mod:`.systems` -- a numba RK4 integrator with tangent and reference systems;
+* :mod:`.lyapunov` -- the largest Lyapunov exponent and its convergence from the kernel's
+  log growth factors;
 * :mod:`.tables` -- Tables 2-5: ranges, CSV/Markdown, the paper's rows and a comparison;
 * :mod:`.study` -- the per-value analysis of a whole study dataset.
 
-Submodules load on use (numba is only imported by ode/systems).
+Submodules load on use.
 """
 
-__all__ = ["frequency_components", "benettin", "analyse_study", "parse_paper_tables",
+__all__ = ["frequency_components", "analyse_study", "parse_paper_tables",
            "merge_ranges"]  # the classifier: cvbvs.analysis.classify.classify
 
 
@@ -23,10 +24,6 @@ def __getattr__(name):
         from .spectrum import frequency_components
 
         return frequency_components
-    if name == "benettin":
-        from .lyapunov import benettin
-
-        return benettin
     if name == "analyse_study":
         from .study import analyse_study
 

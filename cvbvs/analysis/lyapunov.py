@@ -1,4 +1,7 @@
-"""Largest Lyapunov exponent(s) by the Benettin algorithm, for any system.
+"""Largest Lyapunov exponent(s) by the Benettin algorithm: the estimate and its convergence
+diagnostic from the log growth factors the CVBVS kernel records (:func:`from_log_growth`).
+The algorithm for any system, :func:`benettin`, lives with the tests that check this one
+against published exponents (tests/benettin.py).
 
 Benettin, Galgani, Giorgilli & Strelcyn, Meccanica 15 (1980) 9-30: advance the state together
 with tangent vectors (the linearised flow), and every ``renorm_interval`` replace the tangent
@@ -12,7 +15,7 @@ The system enters only through a callable
 
 which integrates the state and the tangent vector(s) (shape (n,) or (n, k)) over ``duration``
 (a multiple of the renormalisation interval).  ``state`` is opaque here: a vector, a (t, x) pair
-(see :class:`cvbvs.analysis.ode.ODE`), or whatever the CVBVS kernel needs.
+or whatever the CVBVS kernel needs.
 
 Convergence diagnostic: the running estimate after every renormalisation is kept; its drift is
 max - min of the running estimate over the last half of the run (a converged estimate moves
@@ -26,12 +29,8 @@ converges slowly, like log(t)/t: judge "approximately zero" with that in mind.
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
-from typing import Any, Callable
 
 import numpy as np
-
-Advance = Callable[[Any, np.ndarray, float], tuple[Any, np.ndarray]]
-
 
 @dataclass
 class LyapunovResult:
@@ -58,63 +57,6 @@ class LyapunovResult:
         else:
             del d["times"], d["running"]
         return d
-
-
-def _renormalise(V: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Orthonormal basis of span(V) and the log growth of each direction."""
-    if V.ndim == 1:
-        norm = np.linalg.norm(V)
-        return V / norm, np.array([np.log(norm)])
-    Q, R = np.linalg.qr(V)
-    d = np.diag(R)
-    sign = np.sign(d)
-    sign[sign == 0] = 1.0
-    return Q * sign, np.log(np.abs(d))
-
-
-def benettin(advance: Advance, state, *, renorm_interval: float, n_renorm: int,
-             n_transient: int = 0, tangent: np.ndarray | None = None, n_exponents: int = 1,
-             dim: int | None = None, period: float | None = None, seed: int = 0,
-             drift_atol: float | None = None, drift_rtol: float = 0.05,
-             ) -> tuple[LyapunovResult, Any]:
-    """Leading Lyapunov exponent(s) of the system behind ``advance``.
-
-    state: initial state (already on the attractor, or let ``n_transient`` renormalisation
-        intervals run first: they also align the tangent with the most unstable direction and
-        are left out of the average).
-    renorm_interval: time between renormalisations (for a forced system, the forcing period
-        or a divisor of it).
-    n_renorm: number of averaged intervals; total averaging time n_renorm * renorm_interval.
-    tangent: initial tangent vector(s), (n,) or (n, k); default a seeded random orthonormal set
-        of ``n_exponents`` vectors in dimension ``dim``.
-    period: the forcing period, to report the exponent per period as well.
-
-    Returns (result, final state).
-    """
-    if tangent is None:
-        if dim is None:
-            raise ValueError("give the initial tangent or the dimension")
-        rng = np.random.default_rng(seed)
-        V = rng.standard_normal((dim, n_exponents))
-        V, _ = _renormalise(V)
-        if n_exponents == 1:
-            V = V[:, 0]
-    else:
-        V, _ = _renormalise(np.asarray(tangent, dtype=float))
-    for _ in range(n_transient):
-        state, V = advance(state, V, renorm_interval)
-        V, _ = _renormalise(V)
-    logs = np.empty((n_renorm, 1 if V.ndim == 1 else V.shape[1]))
-    for i in range(n_renorm):
-        state, V = advance(state, V, renorm_interval)
-        if not np.all(np.isfinite(V)):
-            logs[i:] = np.nan
-            break
-        V, logs[i] = _renormalise(V)
-    res = from_log_growth(logs, renorm_interval, period=period, drift_atol=drift_atol,
-                          drift_rtol=drift_rtol, transient=n_transient * renorm_interval)
-    res.settings["seed"] = seed
-    return res, state
 
 
 def from_log_growth(log_growth, renorm_interval: float, *, period: float | None = None,

@@ -173,15 +173,6 @@ def coefficients(profile: Profile, **overrides: Any) -> Coefficients:
     )
 
 
-def with_overrides(coeffs: Coefficients, **changes: Any) -> Coefficients:
-    """A copy of ``coeffs`` with raw fields replaced (for tests and analyses, e.g. cubic off)."""
-    names = {f.name for f in fields(Coefficients)}
-    for key in changes:
-        if key not in names:
-            raise ProfileError(f"coefficient {key!r}: unknown")
-    return replace(coeffs, **changes)
-
-
 def _positions_for_dx(dx: float, b: float, x0: float, moves: str) -> tuple[float, float]:
     if moves == "vehicle":
         return x0 + dx, x0

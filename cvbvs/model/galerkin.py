@@ -34,17 +34,6 @@ def mode_shapes(x: np.ndarray | float, n_modes: int) -> np.ndarray:
     return np.sin(np.pi * np.multiply.outer(np.asarray(x, dtype=float), r))
 
 
-def mass_integrals(n_modes: int) -> np.ndarray:
-    """int phi_i phi_j dx = delta_ij / 2."""
-    return 0.5 * np.eye(n_modes)
-
-
-def bending_integrals(n_modes: int) -> np.ndarray:
-    """int phi_i'''' phi_j dx = (i pi)^4 delta_ij / 2."""
-    r = np.arange(1, n_modes + 1)
-    return np.diag(0.5 * (r * np.pi) ** 4)
-
-
 def quartic_integral(j: int, i: int, k: int, l: int) -> float:
     """T_jikl = int_0^1 sin(j pi x) sin(i pi x) sin(k pi x) sin(l pi x) dx, exactly."""
     n = (j, i, k, l)

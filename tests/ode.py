@@ -2,7 +2,7 @@
 variational (tangent) equation v' = J(t, x; p) v.
 
 It exists to validate the analyses on systems with known answers (Lorenz, forced Duffing: see
-:mod:`cvbvs.analysis.systems`); the CVBVS has its own kernels in :mod:`cvbvs.kernels`.
+tests/systems.py); the CVBVS has its own kernels in :mod:`cvbvs.solve.kernels`.
 
 The right-hand side and the Jacobian are numba-jitted functions ``rhs(t, x, p) -> dx`` and
 ``jac(t, x, p) -> J`` (``p`` a 1-D float array of parameters).  They are passed to the compiled
@@ -114,7 +114,7 @@ class ODE:
 
     def advance(self, state, tangent, duration):
         """The ``advance(state, tangent, duration) -> (state, tangent)`` callable of
-        :func:`cvbvs.analysis.lyapunov.benettin`.
+        :func:`benettin.benettin`.
 
         ``state`` is (t, x), ``tangent`` (n,) or (n, k)."""
         t, x = state

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .ode import ODE
+from ode import ODE
 
 LORENZ_LAMBDA1 = 0.9056  # Sprott (2003), sigma=10, rho=28, beta=8/3, per unit time
 
@@ -138,7 +138,7 @@ def forced_run(ode: ODE, x0, *, transient_periods: int, sampled_periods: int,
     once per period, a dense record over the first ``dense_periods`` sampled periods, and
     (optionally) Benettin's largest exponent over ``lyapunov_periods`` periods from the same
     start (renormalised once per period)."""
-    from .lyapunov import benettin
+    from benettin import benettin
 
     T = ode.period
     state = (0.0, np.asarray(x0, dtype=float))
