@@ -290,7 +290,7 @@ def test_full_config_book(full_book):
     kbn = (html / "studies" / "kbN.html").read_text(encoding="utf-8")
     assert "Profile variants" in kbn and "kbN-light-beam" in kbn  # variants are compared
     claims = (html / "claims.html").read_text(encoding="utf-8")
-    from cvbvs.claims import load_claims
+    from cvbvs.paper.claims import load_claims
 
     for c in load_claims():
         assert c["id"] in claims

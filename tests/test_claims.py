@@ -1,4 +1,5 @@
-"""cvbvs/claims.yaml and cvbvs.claims: the paper's claims, their validation and evaluation."""
+"""cvbvs/paper/claims.yaml and cvbvs.paper.claims: the paper's claims, their validation and
+evaluation."""
 
 import re
 from collections import Counter
@@ -9,9 +10,10 @@ import pytest
 import xarray as xr
 import yaml
 
-from cvbvs import claims as C
-from cvbvs.claims import (LABELS, SECTIONS, SWEEP_RANGES, VERDICTS, evaluate, evaluate_all,
-                          evaluate_trend, load_claims)
+from cvbvs.paper import claims as C
+from cvbvs.paper import vocabulary as V
+from cvbvs.paper.claims import evaluate, evaluate_all, evaluate_trend, load_claims
+from cvbvs.paper.vocabulary import LABELS, SECTIONS, SWEEP_RANGES, VERDICTS, flag_word
 
 PAPER = Path(__file__).resolve().parents[2] / "shared" / "paper" / "zhou2016-cvbvs.txt"
 if not PAPER.exists():
@@ -39,10 +41,10 @@ def make_ds(study, x, labels, omega=1.95, amp=None):
     """A study dataset with motion labels (names) and, optionally, amplitudes per value."""
     x = np.asarray(x, dtype=float)
     codes = np.array([LABELS.index(s) for s in labels], dtype=np.int8)
-    coord = C.COORDINATES[study]
+    coord = V.COORDINATES[study]
     ds = xr.Dataset(coords={coord: x, "dof": DOFS}, attrs={"omega": omega, "parameter": coord})
     ds["motion"] = xr.DataArray(codes, dims=coord, attrs={
-        "flag_values": np.arange(len(LABELS), dtype=np.int8), "flag_meanings": " ".join(LABELS)})
+        "flag_values": np.arange(len(LABELS), dtype=np.int8), "flag_meanings": " ".join(flag_word(s) for s in LABELS)})
     a = np.ones(x.size) if amp is None else np.asarray(amp, dtype=float)
     ds["displacement_max"] = ((coord, "dof"), np.outer(a / 2, np.ones(len(DOFS))))
     ds["displacement_min"] = ((coord, "dof"), -np.outer(a / 2, np.ones(len(DOFS))))
@@ -51,7 +53,7 @@ def make_ds(study, x, labels, omega=1.95, amp=None):
 
 def claim(**kw):
     base = {"id": "test", "section": "3.2", "study": "kbN", "omega": 1.95, "kind": "interval",
-            "lower": 2.945e10, "upper": 8.835e10, "bounds": "closed", "motion": "period_5",
+            "lower": 2.945e10, "upper": 8.835e10, "bounds": "closed", "motion": "period-5",
             "quote": "q"}
     base.update(kw)
     return C.validate_claim(base)
@@ -108,15 +110,15 @@ def test_bounds_on_the_paper_grid_or_documented(claims):
     ends (mu 1.6, 9.0; fp 0.5, 5.7) and values whose note says they are off the grid."""
     for c in claims:
         s = c["study"]
-        if s not in C.PAPER_GRID_STEPS:
+        if s not in V.PAPER_GRID_STEPS:
             continue
-        step, scale = C.PAPER_GRID_STEPS[s], C.DISPLAY_SCALE[s]
+        step, scale = V.PAPER_GRID_STEPS[s], V.DISPLAY_SCALE[s]
         for f in ("lower", "upper"):
             v = c[f]
             if v is None or v in SWEEP_RANGES[s]:
                 continue
             off = abs(v - round(v / step) * step) / scale
-            assert off <= C.EDGE_TOL or "off the" in (c["note"] or ""), (c["id"], f, v, off)
+            assert off <= V.EDGE_TOL or "off the" in (c["note"] or ""), (c["id"], f, v, off)
 
 
 def _normalise(text):
@@ -136,21 +138,21 @@ def test_quotes_are_the_papers_words(claims):
 
 SPOT = [
     # id, lower, upper, motion, a fragment of the quote
-    ("3.2-w1.95-1", 2.945e10, 4.418e10, "period_5",
+    ("3.2-w1.95-1", 2.945e10, 4.418e10, "period-5",
      "In the interval [2.945, 4.418]×1010, the coupled system presents periodic-5 motion"),
     ("3.2-w1.95-2", 5.89e10, 17.67e10, "chaotic", "5.89×1010 < kbN < 17.67×1010"),
-    ("3.2-w1.95-7", 83.933e10, 89.823e10, "period_3", "[83.933, 89.833]×1010"),
+    ("3.2-w1.95-7", 83.933e10, 89.823e10, "period-3", "[83.933, 89.833]×1010"),
     ("3.2-w1.95-9", 103.075e10, 103.075e10, "chaotic", "kbN=103.075×1010"),
-    ("3.2-w1.58-10", 184.063e10, 206.15e10, "period_2", "[184.063, 206.15]×1010"),
-    ("3.2-w3.15-6", 159.03e10, 206.15e10, "quasi_periodic", "When kbN > 159.03×1010"),
-    ("3.3-w1.95-16", 5.573e-2, 5.573e-2, "period_3", "μ=5.573×10−2"),
-    ("3.3-w1.95-21", 7.219e-2, 9.0e-2, "period_1", "[7.219, 9.0]×10−2"),
+    ("3.2-w1.58-10", 184.063e10, 206.15e10, "period-2", "[184.063, 206.15]×1010"),
+    ("3.2-w3.15-6", 159.03e10, 206.15e10, "quasi-periodic", "When kbN > 159.03×1010"),
+    ("3.3-w1.95-16", 5.573e-2, 5.573e-2, "period-3", "μ=5.573×10−2"),
+    ("3.3-w1.95-21", 7.219e-2, 9.0e-2, "period-1", "[7.219, 9.0]×10−2"),
     ("3.3-w3.15-3", 6.688e-2, 6.741e-2, "chaotic", "[6.688, 6.741]×10−2"),
-    ("3.4-w1.95-5", 0.926e-2, 0.926e-2, "period_1", "fp=0.926×102"),
+    ("3.4-w1.95-5", 0.926e-2, 0.926e-2, "period-1", "fp=0.926×102"),
     ("3.4-w1.15-3", 2.945e-2, 4.208e-2, "chaotic", "[2.945, 4.208]×10−2"),
-    ("3.4-w3.15-5", 4.754e-2, 4.754e-2, "period_5", "fp=4.754×10−2"),
+    ("3.4-w3.15-5", 4.754e-2, 4.754e-2, "period-5", "fp=4.754×10−2"),
     ("3.5-w1.95-5", -0.183, -0.133, "chaotic", "[−0.183, −0.133]"),
-    ("3.5-w1.95-10", 0.0, 0.0, "quasi_periodic", "quasi-periodic motion at Δx=0"),
+    ("3.5-w1.95-10", 0.0, 0.0, "quasi-periodic", "quasi-periodic motion at Δx=0"),
 ]
 
 
@@ -165,7 +167,7 @@ def test_spot_checks_against_the_paper(by_id, cid, lower, upper, motion, fragmen
 
 def test_spot_check_lists_and_omegas(by_id):
     c = by_id["3.2-w1.95-4"]
-    assert c["motion"] == ["period_1", "period_3", "period_5", "period_6", "quasi_periodic"]
+    assert c["motion"] == ["period-1", "period-3", "period-5", "period-6", "quasi-periodic"]
     assert (c["lower"], c["upper"], c["omega"]) == (29.45e10, 57.428e10, 1.95)
     assert by_id["3.2-w1.58-1"]["omega"] == 1.58 and by_id["3.3-w1.15-1"]["variable"] == "yb1"
     assert by_id["3.2-w1.95-10"]["exceptions"] == [117.8e10, 119.273e10]
@@ -191,7 +193,7 @@ def _write(tmp_path, entries):
 
 
 GOOD = {"id": "x-1", "section": "3.2", "study": "kbN", "omega": 1.95, "kind": "interval",
-        "lower": 2.945e10, "upper": 4.418e10, "bounds": "closed", "motion": "period_5",
+        "lower": 2.945e10, "upper": 4.418e10, "bounds": "closed", "motion": "period-5",
         "quote": "q"}
 
 
@@ -199,8 +201,8 @@ GOOD = {"id": "x-1", "section": "3.2", "study": "kbN", "omega": 1.95, "kind": "i
     ({"colour": "red"}, "colour"),
     ({"kind": "range"}, "kind"),
     ({"lower": 5e10}, "lower"),
-    ({"motion": "period_13"}, "motion"),
-    ({"motion": ["period_1"]}, "motion"),
+    ({"motion": "period-13"}, "motion"),
+    ({"motion": ["period-1"]}, "motion"),
     ({"motion": "quasiperiodic"}, "motion"),
     ({"lower": "2.945e10"}, "lower"),
     ({"section": "3.9"}, "section"),
@@ -253,14 +255,14 @@ X = 1.4725e10 * np.arange(2, 12)          # kbN 2.945e10 ... 16.195e10, 10 value
 
 def test_evaluate_interval_verdicts():
     c = claim(lower=X[0], upper=X[4])       # five values
-    agree = make_ds("kbN", X, ["period_5"] * 4 + ["chaotic"] + ["period_1"] * 5)
+    agree = make_ds("kbN", X, ["period-5"] * 4 + ["chaotic"] + ["period-1"] * 5)
     r = evaluate(c, agree)
     assert r["verdict"] == "agrees" and r["fraction"] == pytest.approx(0.8)
-    assert r["n_values"] == 5 and r["counts"] == {"period_5": 4, "chaotic": 1}
+    assert r["n_values"] == 5 and r["counts"] == {"period-5": 4, "chaotic": 1}
     assert r["values"] == pytest.approx(X[:5].tolist())
-    partly = make_ds("kbN", X, ["period_5"] * 2 + ["chaotic"] * 8)
+    partly = make_ds("kbN", X, ["period-5"] * 2 + ["chaotic"] * 8)
     assert evaluate(c, partly)["verdict"] == "partly"
-    disagree = make_ds("kbN", X, ["period_1"] * 10)
+    disagree = make_ds("kbN", X, ["period-1"] * 10)
     r = evaluate(c, disagree)
     assert r["verdict"] == "disagrees" and r["fraction"] == 0
     outside = claim(lower=150e10, upper=160e10)
@@ -269,20 +271,20 @@ def test_evaluate_interval_verdicts():
 
 
 def test_evaluate_open_bounds_exceptions_and_undecided():
-    labels = ["chaotic"] + ["period_2"] * 3 + ["chaotic"] * 6
+    labels = ["chaotic"] + ["period-2"] * 3 + ["chaotic"] * 6
     ds = make_ds("kbN", X, labels)
-    c = claim(lower=X[0], upper=X[4], bounds="open", motion="period_2")
+    c = claim(lower=X[0], upper=X[4], bounds="open", motion="period-2")
     r = evaluate(c, ds)
     assert r["n_values"] == 3 and r["verdict"] == "agrees"
     assert evaluate(c, ds, honour_open=False)["verdict"] == "partly"
     half = claim(lower=X[0], upper=X[3], bounds="half-open", open_end="lower",
-                 motion="period_2")
+                 motion="period-2")
     assert evaluate(half, ds)["n_values"] == 3
-    ex = claim(lower=X[0], upper=X[4], motion="period_2", exceptions=[X[0], X[4]])
+    ex = claim(lower=X[0], upper=X[4], motion="period-2", exceptions=[X[0], X[4]])
     r = evaluate(ex, ds)
     assert r["excluded"] == pytest.approx([X[0], X[4]]) and r["verdict"] == "agrees"
     assert evaluate(ex, ds, drop_exceptions=False)["verdict"] == "partly"
-    und = make_ds("kbN", X, ["undecided"] * 3 + ["period_5"] * 2 + ["period_1"] * 5)
+    und = make_ds("kbN", X, ["undecided"] * 3 + ["period-5"] * 2 + ["period-1"] * 5)
     r = evaluate(claim(lower=X[0], upper=X[4]), und)
     assert r["n_decided"] == 2 and r["verdict"] == "agrees"
     r = evaluate(claim(lower=X[0], upper=X[2]), und)
@@ -292,12 +294,12 @@ def test_evaluate_open_bounds_exceptions_and_undecided():
 
 
 def test_evaluate_point_claims():
-    ds = make_ds("kbN", X, ["period_1"] * 4 + ["chaotic"] + ["period_3"] * 5)
+    ds = make_ds("kbN", X, ["period-1"] * 4 + ["chaotic"] + ["period-3"] * 5)
     p = claim(kind="point", lower=8.84e10, upper=8.84e10, motion="chaotic", bounds=None)
     r = evaluate(p, ds)
     assert r["verdict"] == "agrees" and r["nearest"] == pytest.approx(8.835e10)
     assert r["distance"] == pytest.approx(0.005e10)
-    q = claim(kind="point", lower=X[0], upper=X[0], motion="quasi_periodic", bounds=None)
+    q = claim(kind="point", lower=X[0], upper=X[0], motion="quasi-periodic", bounds=None)
     assert evaluate(q, ds)["verdict"] == "disagrees"
     far = claim(kind="point", lower=9.6e10, upper=9.6e10, motion="chaotic", bounds=None)
     r = evaluate(far, ds)
@@ -307,32 +309,32 @@ def test_evaluate_point_claims():
 
 
 def test_evaluate_periodic_mixed_and_lists():
-    ds = make_ds("kbN", X, ["period_1", "period_3", "period_2", "period_12", "period_3",
-                            "quasi_periodic", "chaotic", "quasi_periodic", "chaotic", "chaotic"])
+    ds = make_ds("kbN", X, ["period-1", "period-3", "period-2", "period-12", "period-3",
+                            "quasi-periodic", "chaotic", "quasi-periodic", "chaotic", "chaotic"])
     assert evaluate(claim(lower=X[0], upper=X[4], motion="periodic"), ds)["verdict"] == "agrees"
-    assert evaluate(claim(lower=X[0], upper=X[4], motion="period_3"), ds)["verdict"] == "partly"
+    assert evaluate(claim(lower=X[0], upper=X[4], motion="period-3"), ds)["verdict"] == "partly"
     assert evaluate(claim(lower=X[5], upper=X[9], motion="mixed"), ds)["verdict"] == "agrees"
     single = make_ds("kbN", X, ["chaotic"] * 10)
     assert evaluate(claim(motion="mixed"), single)["verdict"] == "disagrees"
-    lst = claim(lower=X[5], upper=X[9], motion=["quasi_periodic", "chaotic"])
+    lst = claim(lower=X[5], upper=X[9], motion=["quasi-periodic", "chaotic"])
     assert evaluate(lst, ds)["verdict"] == "agrees"
     r = evaluate(lst, single)          # every value matches, but only one of the two types
     assert r["verdict"] == "partly" and "only one" in r["reason"]
-    lst2 = claim(lower=X[0], upper=X[9], motion=["period_1", "period_3", "quasi_periodic"])
+    lst2 = claim(lower=X[0], upper=X[9], motion=["period-1", "period-3", "quasi-periodic"])
     assert evaluate(lst2, ds)["verdict"] == "partly"     # 4 of 10
 
 
 def test_evaluate_refuses_wrong_dataset_and_labels():
-    ds = make_ds("kbN", X, ["period_5"] * 10, omega=1.58)
+    ds = make_ds("kbN", X, ["period-5"] * 10, omega=1.58)
     with pytest.raises(ValueError, match="omega"):
         evaluate(claim(), ds)
     with pytest.raises(ValueError, match="coordinate 'mu'"):
-        evaluate(claim(study="mu", lower=2e-2, upper=3e-2), make_ds("kbN", X, ["period_5"] * 10))
-    bad = make_ds("kbN", X, ["period_5"] * 10)
+        evaluate(claim(study="mu", lower=2e-2, upper=3e-2), make_ds("kbN", X, ["period-5"] * 10))
+    bad = make_ds("kbN", X, ["period-5"] * 10)
     bad["motion"].attrs["flag_meanings"] = " ".join(LABELS[:-1] + ("maybe",))
     with pytest.raises(ValueError, match="unknown motion names"):
         evaluate(claim(), bad)
-    other = make_ds("kbN", X, ["period_5"] * 10)
+    other = make_ds("kbN", X, ["period-5"] * 10)
     other["motion_y2"] = other["motion"]
     assert evaluate(claim(), other, motion_var="motion_y2")["verdict"] == "agrees"
 
@@ -342,13 +344,13 @@ def test_evaluate_with_sparse_codes_and_transients():
     names = [f"period_{k}" for k in range(1, 16)] + ["quasi_periodic", "chaotic", "transient",
                                                      "unbounded", "undecided"]
     codes = list(range(1, 16)) + [100, 101, 102, 103, 0]
-    ds = make_ds("kbN", X, ["period_1"] * 10)
+    ds = make_ds("kbN", X, ["period-1"] * 10)
     ds["motion"] = xr.DataArray(np.array([5, 5, 102, 0, 15, 101, 101, 1, 1, 1], np.int16),
                                 dims="kbN", attrs={"flag_values": np.array(codes, np.int16),
                                                    "flag_meanings": " ".join(names)})
     r = evaluate(claim(lower=X[0], upper=X[3]), ds)
     assert r["verdict"] == "agrees" and r["n_decided"] == 2
-    assert r["counts"] == {"period_5": 2, "transient": 1, "undecided": 1}
+    assert r["counts"] == {"period-5": 2, "transient": 1, "undecided": 1}
     assert evaluate(claim(lower=X[4], upper=X[4], motion="periodic"), ds)["verdict"] == "agrees"
     assert evaluate(claim(lower=X[4], upper=X[6], motion="chaotic"), ds)["verdict"] == "partly"
 
@@ -356,14 +358,14 @@ def test_evaluate_with_sparse_codes_and_transients():
 def test_evaluate_on_the_paper_claim(by_id):
     """The brief's example: P5 on [2.945, 4.418]e10 at omega = 1.95 (k = 2, 3)."""
     x = GRIDS["kbN"]
-    labels = ["period_5" if v <= 4.418e10 + 1e7 else "period_1" for v in x]
+    labels = ["period-5" if v <= 4.418e10 + 1e7 else "period-1" for v in x]
     r = evaluate(by_id["3.2-w1.95-1"], make_ds("kbN", x, labels))
     assert r["verdict"] == "agrees" and r["n_values"] == 2
     assert evaluate(by_id["3.2-w1.95-2"], make_ds("kbN", x, labels))["verdict"] == "disagrees"
 
 
 def test_untestable_general_claims(by_id):
-    ds = make_ds("fp", GRIDS["fp"], ["period_1"] * GRIDS["fp"].size)
+    ds = make_ds("fp", GRIDS["fp"], ["period-1"] * GRIDS["fp"].size)
     for cid in ("abstract-1", "3.4-g2", "3.1-g1"):
         r = evaluate(by_id[cid], ds)
         assert r["verdict"] == "not testable" and r["reason"] == by_id[cid]["why_not"]
@@ -382,7 +384,7 @@ def _trend(hook, **kw):
 
 def test_trend_chaotic_fraction_across_omega():
     x = GRIDS["mu"][:20]
-    dss = [make_ds("mu", x, ["chaotic"] * n + ["period_1"] * (20 - n), omega=w)
+    dss = [make_ds("mu", x, ["chaotic"] * n + ["period-1"] * (20 - n), omega=w)
            for n, w in ((10, 1.15), (6, 1.95), (2, 3.15))]
     dec = _trend({"name": "across_omega", "studies": ["mu"], "metric": "chaotic_fraction",
                   "expect": "decreasing"})
@@ -395,21 +397,21 @@ def test_trend_chaotic_fraction_across_omega():
     lag = _trend({"name": "across_omega", "studies": ["mu"], "metric": "first_chaotic",
                   "expect": "max_at", "at": 3.15})
     assert evaluate_trend(lag, dss)["verdict"] == "disagrees"     # chaos starts at x[0] always
-    calm = [make_ds("mu", x, ["period_1"] * 20, omega=w) for w in (1.15, 3.15)]
+    calm = [make_ds("mu", x, ["period-1"] * 20, omega=w) for w in (1.15, 3.15)]
     assert evaluate_trend(dec, calm)["verdict"] == "not testable"
     assert evaluate_trend(dec, dss[:1])["verdict"] == "not testable"   # one omega only
     peak = _trend({"name": "across_omega", "studies": ["mu"], "metric": "switch_rate",
                    "expect": "max_at", "at": 1.95})
-    mixed = [make_ds("mu", x, ["period_1"] * 20, omega=1.15),
-             make_ds("mu", x, ["chaotic", "period_1"] * 10, omega=1.95),
-             make_ds("mu", x, ["period_1"] * 19 + ["chaotic"], omega=3.15)]
+    mixed = [make_ds("mu", x, ["period-1"] * 20, omega=1.15),
+             make_ds("mu", x, ["chaotic", "period-1"] * 10, omega=1.95),
+             make_ds("mu", x, ["period-1"] * 19 + ["chaotic"], omega=3.15)]
     assert evaluate_trend(peak, mixed)["verdict"] == "agrees"
 
 
 def test_trend_amplitude_along_parameter_and_argmax():
     x = GRIDS["kbN"][:30]
-    down = make_ds("kbN", x, ["period_1"] * 30, amp=np.linspace(2, 1, 30))
-    up = make_ds("kbN", x, ["period_1"] * 30, amp=np.linspace(1, 2, 30), omega=3.15)
+    down = make_ds("kbN", x, ["period-1"] * 30, amp=np.linspace(2, 1, 30))
+    up = make_ds("kbN", x, ["period-1"] * 30, amp=np.linspace(1, 2, 30), omega=3.15)
     c = _trend({"name": "along_parameter", "studies": ["kbN"], "expect": "decreasing",
                 "dofs": ["y2", "yb1"]})
     assert evaluate_trend(c, down)["verdict"] == "agrees"
@@ -418,16 +420,16 @@ def test_trend_amplitude_along_parameter_and_argmax():
     xd = GRIDS["dx"]
     bump = np.exp(-((xd + 0.2) / 0.05) ** 2)
     arg = _trend({"name": "argmax_away", "studies": ["dx"], "value": 0.0})
-    assert evaluate_trend(arg, make_ds("dx", xd, ["period_1"] * xd.size, amp=bump)
+    assert evaluate_trend(arg, make_ds("dx", xd, ["period-1"] * xd.size, amp=bump)
                           )["verdict"] == "agrees"
     centre = np.exp(-(xd / 0.05) ** 2)
-    assert evaluate_trend(arg, make_ds("dx", xd, ["period_1"] * xd.size, amp=centre)
+    assert evaluate_trend(arg, make_ds("dx", xd, ["period-1"] * xd.size, amp=centre)
                           )["verdict"] == "disagrees"
 
 
 def test_trend_halves_jump_symmetry_types():
     x = GRIDS["fp"][:40]
-    lab = ["chaotic", "period_3"] * 10 + ["period_1"] * 20
+    lab = ["chaotic", "period-3"] * 10 + ["period-1"] * 20
     ds = make_ds("fp", x, lab)
     lower = _trend({"name": "halves", "studies": ["fp"], "metric": "switch_rate",
                     "expect": "lower_higher"})
@@ -443,23 +445,23 @@ def test_trend_halves_jump_symmetry_types():
     nojump = _trend({"name": "jump", "studies": ["fp"]}, lower=float(x[0]), upper=float(x[20]))
     assert evaluate_trend(nojump, jds)["verdict"] == "disagrees"
     xd = GRIDS["dx"]
-    half = ["period_1"] * 30 + ["chaotic"] * 31
+    half = ["period-1"] * 30 + ["chaotic"] * 31
     sym = half + half[::-1][1:]
     sym_c = _trend({"name": "symmetry", "studies": ["dx"]})
     assert evaluate_trend(sym_c, make_ds("dx", xd, sym))["verdict"] == "agrees"
-    asym = ["period_1"] * 61 + ["chaotic"] * 60
+    asym = ["period-1"] * 61 + ["chaotic"] * 60
     assert evaluate_trend(sym_c, make_ds("dx", xd, asym))["verdict"] == "disagrees"
     types = _trend({"name": "types_present", "studies": ["fp"],
-                    "types": ["periodic", "quasi_periodic", "chaotic"]})
+                    "types": ["periodic", "quasi-periodic", "chaotic"]})
     assert evaluate_trend(types, ds)["verdict"] == "partly"       # no quasi-periodic value
-    assert evaluate_trend(types, make_ds("fp", x, ["quasi_periodic"] + lab[1:])
+    assert evaluate_trend(types, make_ds("fp", x, ["quasi-periodic"] + lab[1:])
                           )["verdict"] == "agrees"
     trans = _trend({"name": "transition", "studies": ["fp"], "from_types": ["chaotic"],
                     "to_types": ["periodic"]})
     assert evaluate_trend(trans, ds)["verdict"] == "agrees"
     alt = _trend({"name": "alternation", "studies": ["fp"], "min_changes": 2})
     assert evaluate_trend(alt, ds)["verdict"] == "agrees"
-    assert evaluate_trend(alt, make_ds("fp", x, ["period_1"] * 40))["verdict"] == "disagrees"
+    assert evaluate_trend(alt, make_ds("fp", x, ["period-1"] * 40))["verdict"] == "disagrees"
 
 
 def test_trend_convergence():
@@ -487,7 +489,7 @@ def _study_sets(rng):
     out = []
     for study, x in GRIDS.items():
         for w in OMEGAS[study]:
-            lab = rng.choice(["period_1", "period_2", "period_3", "quasi_periodic", "chaotic",
+            lab = rng.choice(["period-1", "period-2", "period-3", "quasi-periodic", "chaotic",
                               "undecided"], size=x.size, p=[0.5, 0.1, 0.1, 0.1, 0.15, 0.05])
             out.append(make_ds(study, x, lab, omega=w, amp=rng.uniform(0.5, 2, x.size)))
     n = np.arange(1, 9)

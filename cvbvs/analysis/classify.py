@@ -67,35 +67,36 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from ..paper.vocabulary import (CHAOTIC, MAX_PERIOD, MOTION_KINDS, QUASI_PERIODIC, TRANSIENT,
+                                UNBOUNDED, UNDECIDED, flag_word, period_label, period_of)
 from .spectrum import amplitude_spectrum, continuous_floor
 
 #: integer flags of the motion kinds, for datasets (flag_values / flag_meanings)
-KINDS = ("undecided", "periodic", "quasi-periodic", "chaotic", "unbounded", "transient")
+KINDS = MOTION_KINDS
 KIND_FLAGS = {k: i for i, k in enumerate(KINDS)}
 
 #: integer codes of the motion labels: k for period-k, fixed codes for the others
-MOTION_CODES = {"undecided": 0, "quasi-periodic": 100, "chaotic": 101, "transient": 102,
-                "unbounded": 103}
+MOTION_CODES = {UNDECIDED: 0, QUASI_PERIODIC: 100, CHAOTIC: 101, TRANSIENT: 102,
+                UNBOUNDED: 103}
 
 
 def motion_code(motion: str) -> int:
     """"period-3" -> 3, "chaotic" -> 101, ... (see :data:`MOTION_CODES`)."""
-    if motion.startswith("period-"):
-        return int(motion.split("-", 1)[1])
-    return MOTION_CODES[motion]
+    k = period_of(motion)
+    return k if k is not None else MOTION_CODES[motion]
 
 
-def motion_flags(max_period: int = 12) -> tuple[list[int], str]:
+def motion_flags(max_period: int = MAX_PERIOD) -> tuple[list[int], str]:
     """CF ``flag_values`` and ``flag_meanings`` of the motion codes (period_1 .. period_K,
-    quasi_periodic, chaotic, transient, unbounded, undecided)."""
-    names = [f"period_{k}" for k in range(1, max_period + 1)]
+    quasi_periodic, chaotic, transient, unbounded, undecided: labels as CF words)."""
+    names = [flag_word(period_label(k)) for k in range(1, max_period + 1)]
     values = list(range(1, max_period + 1))
     for name, code in MOTION_CODES.items():
-        names.append(name.replace("-", "_"))
+        names.append(flag_word(name))
         values.append(code)
     return values, " ".join(names)
 
-DEFAULTS = dict(max_period=12, rtol=1e-3, separation=0.1, scale_floor=1e-6,
+DEFAULTS = dict(max_period=MAX_PERIOD, rtol=1e-3, separation=0.1, scale_floor=1e-6,
                 settling_factor=2.0,
                 poincare_threshold=0.02, min_spectrum_samples=64, min_spectrum_periods=60,
                 lyap_chaos=0.05, lyap_zero=0.05, floor_window=15)
@@ -205,11 +206,11 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
                               poincare_broadband=pbb, reason=reason, **base)
 
     if status != 0:
-        return result("unbounded", "unbounded", f"integration status {status}")
+        return result(UNBOUNDED, UNBOUNDED, f"integration status {status}")
     if n == 0 or x.shape[1] == 0 or not np.all(np.isfinite(x)):
-        return result("unbounded", "unbounded", "non-finite Poincare samples")
+        return result(UNBOUNDED, UNBOUNDED, "non-finite Poincare samples")
     if n < 4:
-        return result("undecided", "undecided", f"only {n} samples")
+        return result(UNDECIDED, UNDECIDED, f"only {n} samples")
 
     if scale is None:
         if dense is not None:
@@ -232,7 +233,7 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
     best = int(np.nanargmin(residuals)) + 1
     for k, r in enumerate(residuals, start=1):
         if r <= o["rtol"] and (k == 1 or r <= o["separation"] * min(residuals[:k - 1])):
-            return result(f"period-{k}", "periodic",
+            return result(period_label(k), "periodic",
                           f"samples repeat every {k} periods within {o['rtol']:g}",
                           period=k, res=r, best=best, residuals=residuals)
 
@@ -252,12 +253,12 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
     common = dict(res=residuals[best - 1], best=best, residuals=residuals, half=half,
                   quarters=quarters)
     if reached:
-        return result("transient", "transient",
+        return result(TRANSIENT, TRANSIENT,
                       f"period {kh} reached only in the second half (residual {half:.3g} "
                       f"there, {residuals[kh - 1]:.3g} over the window > {o['rtol']:g})",
                       period=kh, **common)
     if settling and not lam > o["lyap_chaos"]:
-        return result("transient", "transient",
+        return result(TRANSIENT, TRANSIENT,
                       f"residual at k={kh} still falling ({quarters[0]:.3g} -> "
                       f"{quarters[-1]:.3g} over the four quarters)", period=kh, **common)
 
@@ -272,24 +273,24 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
         how = f"dense-spectrum continuous fraction {spec_bb:.3g} (too few samples for the " \
               "Poincare-sequence spectrum)"
     else:
-        return result("undecided", "undecided", f"not periodic up to {kmax}; {n} samples and "
+        return result(UNDECIDED, UNDECIDED, f"not periodic up to {kmax}; {n} samples and "
                       "the dense record are too short for a spectrum", **common)
     common.update(pbb=pbb)
     if np.isfinite(lam):
         if lam > o["lyap_chaos"]:
-            return result("chaotic", "chaotic", f"lambda = {lam:.3g} per period > "
+            return result(CHAOTIC, CHAOTIC, f"lambda = {lam:.3g} per period > "
                           f"{o['lyap_chaos']:g}; {how}", **common)
         if abs(lam) <= o["lyap_zero"] and not broadband:
-            return result("quasi-periodic", "quasi-periodic", f"lambda = {lam:.3g} ~ 0 and "
+            return result(QUASI_PERIODIC, QUASI_PERIODIC, f"lambda = {lam:.3g} ~ 0 and "
                           f"discrete spectrum ({how})", **common)
         if lam < -o["lyap_zero"]:
             why = (f"lambda = {lam:.3g} < 0 (attracting) but no period <= {kmax} within "
                    f"{o['rtol']:g}")
         else:
             why = f"lambda = {lam:.3g} ~ 0 but broadband ({how})"
-        return result("undecided", "undecided", why, **common)
+        return result(UNDECIDED, UNDECIDED, why, **common)
     if broadband:
-        return result("chaotic", "chaotic", f"not periodic up to {kmax}; broadband: {how}",
+        return result(CHAOTIC, CHAOTIC, f"not periodic up to {kmax}; broadband: {how}",
                       **common)
-    return result("quasi-periodic", "quasi-periodic",
+    return result(QUASI_PERIODIC, QUASI_PERIODIC,
                   f"not periodic up to {kmax}; discrete spectrum: {how}", **common)

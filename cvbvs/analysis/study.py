@@ -31,6 +31,7 @@ import json
 
 import numpy as np
 
+from ..paper.vocabulary import flag_word
 from .classify import DEFAULTS as CLASSIFY_DEFAULTS
 from .classify import KINDS, classify, motion_flags
 from .lyapunov import from_log_growth
@@ -174,7 +175,7 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
                                flag_meanings=meanings)
     res["motion_kind"].attrs.update(
         flag_values=np.arange(len(KINDS), dtype=np.int8),
-        flag_meanings=" ".join(k.replace("-", "_") for k in KINDS))
+        flag_meanings=" ".join(flag_word(k) for k in KINDS))
     res["spectrum_broadband"].attrs.update(flag_values=np.array([-1, 0, 1], dtype=np.int8),
                                            flag_meanings="no_spectrum discrete continuous")
     if "lyapunov_converged" in res:

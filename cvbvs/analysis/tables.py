@@ -24,16 +24,14 @@ from pathlib import Path
 
 import numpy as np
 
+from ..paper.vocabulary import DISPLAY_SCALE, TABLE_STUDIES, TEXT_SYMBOLS
+
 #: The transcription of the paper's Tables 1-5 (shared/paper/tables.md), shipped with the package
-PAPER_TABLES = Path(__file__).resolve().parents[1] / "data" / "paper_tables.md"
+PAPER_TABLES = Path(__file__).resolve().parents[1] / "paper" / "paper_tables.md"
 
 #: table number -> (study parameter, symbol in the paper, scale of the printed values)
 TABLES: dict[int, tuple[str, str, float]] = {
-    2: ("kbN", "kbN", 1e10),
-    3: ("mu", "μ", 1e-2),
-    4: ("fp", "fp", 1e-2),
-    5: ("dx", "Δx", 1.0),
-}
+    n: (p, TEXT_SYMBOLS[p], DISPLAY_SCALE[p]) for n, p in TABLE_STUDIES.items()}
 PARAMETER_TABLE = {v[0]: k for k, v in TABLES.items()}
 
 

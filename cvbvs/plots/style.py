@@ -26,6 +26,8 @@ import matplotlib as mpl
 import numpy as np
 
 from ..dataset import format_number  # noqa: F401  (re-exported: file names of the pipeline)
+from ..paper.vocabulary import (CHAOTIC, MATH_SYMBOLS, PARAMETER_EXPONENT, PERIOD_PREFIX,
+                                QUASI_PERIODIC, UNBOUNDED, UNDECIDED, label_of_flag, period_of)
 from matplotlib.figure import Figure
 from matplotlib.ticker import Formatter
 
@@ -73,50 +75,45 @@ RC: dict[str, Any] = {
     "figure.constrained_layout.w_pad": 0.03,
 }
 
-#: Powers of ten used on the parameter axes, as the paper prints them (kbN x 1e10 ...).
-PARAMETER_EXPONENT = {"kbN": 10, "kbL": 0, "mu": -2, "fp": -2, "f0": -2, "dx": 0, "b": 0,
-                      "x0": 0, "n_modes": 0}
-
-#: Short symbols (mathtext) of the generalised coordinates and of the swept parameters.
-SYMBOLS = {"y1": "$y_1$", "y2": "$y_2$", "kbN": "$k_{bN}$", "mu": r"$\mu$", "fp": "$f_p$",
-           "dx": r"$\Delta x$", "n_modes": "$n$", "kbL": "$k_{bL}$", "f0": "$f_0$",
-           "b": "$b$", "x0": "$x_0$", "yb_midspan": r"$y_b(1/2,\tau)$",
-           "yb_vehicle": r"$y_b(b,\tau)$", "yb_exciter": r"$y_b(x_0,\tau)$"}
+#: Powers of ten on the parameter axes (PARAMETER_EXPONENT, as the paper prints them) and
+#: the mathtext symbols of coordinates and parameters: the paper's facts, from the vocabulary.
+SYMBOLS = MATH_SYMBOLS
 
 # --- motion types ----------------------------------------------------------------------------
 
 _PERIOD_COLOURS = ["#1f77b4", "#2ca02c", "#ff7f0e", "#17becf", "#8c564b", "#e377c2",
                    "#bcbd22", "#393b79", "#637939", "#843c39"]
+#: Colours and legend texts by motion label (the flag meanings of a dataset are converted
+#: to labels first, see :func:`cvbvs.paper.vocabulary.label_of_flag`).
 MOTION_COLOURS = {
-    "quasi_periodic": "#9467bd",
-    "chaotic": "#d62728",
-    "unbounded": "#000000",
-    "undecided": "#a0a0a0",
+    QUASI_PERIODIC: "#9467bd",
+    CHAOTIC: "#d62728",
+    UNBOUNDED: "#000000",
+    UNDECIDED: "#a0a0a0",
 }
-MOTION_SHORT = {"quasi_periodic": "QP", "chaotic": "chaos", "unbounded": "unbounded",
-                "undecided": "undecided", "ok": "ok"}
+MOTION_SHORT = {QUASI_PERIODIC: "QP", CHAOTIC: "chaos", UNBOUNDED: "unbounded",
+                UNDECIDED: "undecided", "ok": "ok"}
 UNBOUNDED_COLOUR = "#000000"
 DOT_COLOUR = "#1a1a1a"
 
 
 def motion_colour(meaning: str) -> str:
-    """Colour of one motion type (``period_k``: one colour per k; others fixed)."""
-    if meaning in MOTION_COLOURS:
-        return MOTION_COLOURS[meaning]
-    if meaning.startswith("period_"):
-        try:
-            k = int(meaning.split("_", 1)[1])
-        except ValueError:
-            return MOTION_COLOURS["undecided"]
-        return _PERIOD_COLOURS[(k - 1) % len(_PERIOD_COLOURS)] if k >= 1 else "#a0a0a0"
-    return MOTION_COLOURS["undecided"]
+    """Colour of one motion type, a flag meaning or a label (period-k: one colour per k)."""
+    label = label_of_flag(meaning)
+    if label in MOTION_COLOURS:
+        return MOTION_COLOURS[label]
+    k = period_of(label)
+    if k is not None:
+        return _PERIOD_COLOURS[(k - 1) % len(_PERIOD_COLOURS)]
+    return MOTION_COLOURS[UNDECIDED]
 
 
 def motion_name(meaning: str) -> str:
     """Legend text of a motion type: period_3 -> P3, quasi_periodic -> QP ..."""
-    if meaning.startswith("period_"):
-        return "P" + meaning.split("_", 1)[1]
-    return MOTION_SHORT.get(meaning, meaning.replace("_", " "))
+    label = label_of_flag(meaning)
+    if label.startswith(PERIOD_PREFIX):
+        return "P" + label[len(PERIOD_PREFIX):]
+    return MOTION_SHORT.get(label, meaning.replace("_", " "))
 
 
 def motion_of(ds) -> tuple[np.ndarray, dict[int, str]] | None:

@@ -25,25 +25,22 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..claims import (AGREE_FRACTION, COORDINATES, DISAGREE_FRACTION, DISPLAY_SCALE, SECTIONS,
-                      SWEEP_RANGES, VERDICTS, evaluate_all, load_claims)
+from ..paper.claims import evaluate_all, load_claims
+from ..paper.vocabulary import (AGREE_FRACTION, CONVERGENCE_PARAMETER, COORDINATES,
+                                DISAGREE_FRACTION, LABEL_ORDER, SECTIONS, STUDY_SECTIONS,
+                                SWEEP_RANGES, TABLE_STUDIES, TEXT_SYMBOLS, VERDICTS,
+                                display_scale, sort_labels)
 from ..dataset import format_number
 from ..profile import OPTIONS
 from .fmt import esc, label_text, num, pct, power, scaled, slug, table
 
+#: The chapter titles of the paper's parameter studies.
+STUDY_TITLES = {"kbN": "Nonlinear support stiffness", "mu": "Mass ratio",
+                "fp": "Excitation amplitude", "dx": "Relative position"}
 #: The paper's parameter studies and their section, table and symbol.
-PAPER_STUDIES = {
-    "kbN": {"section": "3.2", "table": 2, "symbol": "kbN", "title": "Nonlinear support stiffness"},
-    "mu": {"section": "3.3", "table": 3, "symbol": "μ", "title": "Mass ratio"},
-    "fp": {"section": "3.4", "table": 4, "symbol": "fp", "title": "Excitation amplitude"},
-    "dx": {"section": "3.5", "table": 5, "symbol": "Δx", "title": "Relative position"},
-}
-CONVERGENCE_PARAMETER = "n_modes"
-SYMBOLS = {"kbN": "kbN", "kbL": "kbL", "mu": "μ", "fp": "fp", "f0": "f0", "b": "b",
-           "x0": "x0", "dx": "Δx", "n_modes": "n", "omega": "ω"}
-#: Display order of the motion labels in count tables.
-LABEL_ORDER = ([f"period-{k}" for k in range(1, 13)]
-               + ["quasi-periodic", "chaotic", "transient", "undecided", "unbounded"])
+PAPER_STUDIES = {p: {"section": STUDY_SECTIONS[p], "table": n, "symbol": TEXT_SYMBOLS[p],
+                     "title": STUDY_TITLES[p]} for n, p in TABLE_STUDIES.items()}
+SYMBOLS = TEXT_SYMBOLS
 VERDICT_MARK = {"agrees": "{bdg-success}`agrees`", "partly": "{bdg-warning}`partly`",
                 "disagrees": "{bdg-danger}`disagrees`",
                 "not testable": "{bdg-muted}`not testable`"}
@@ -58,7 +55,7 @@ KEEP_VARIABLES = ("motion", "motion_label", "motion_kind", "lyapunov_per_period"
 
 
 def scale_of(parameter: str) -> float:
-    return DISPLAY_SCALE.get(parameter, 1.0)
+    return display_scale(parameter)
 
 
 def unit_note(parameter: str) -> str:
@@ -76,11 +73,6 @@ def paper_range(parameter: str, lo: float, hi: float) -> str:
     sc = scale_of(parameter)
     inner = f"[{scaled(lo, sc, 6)}, {scaled(hi, sc, 6)}]"
     return inner if sc == 1.0 else f"{inner} × {power(sc)}"
-
-
-def sort_labels(labels) -> list[str]:
-    rank = {k: i for i, k in enumerate(LABEL_ORDER)}
-    return sorted(set(labels), key=lambda s: (rank.get(s, len(rank)), s))
 
 
 def load_analysed(path: Path, extra: tuple = ()):

@@ -22,7 +22,7 @@ system), no time integration: :func:`book_parameters` takes the studies of a pip
 ``options``
     the options table (allowed values, default, reason);
 ``paper``
-    the paper's swept ranges, grid steps and omegas (from :mod:`cvbvs.claims`).
+    the paper's swept ranges, grid steps and omegas (from :mod:`cvbvs.paper.vocabulary`).
 """
 
 from __future__ import annotations
@@ -34,7 +34,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..claims import PAPER_GRID_STEPS, SWEEP_RANGES, load_claims
+from ..paper.claims import load_claims
+from ..paper.vocabulary import PAPER_GRID_STEPS, SWEEP_RANGES
 from ..dataset import dof_names
 from ..dimensionless import coefficients, report
 from ..model import assemble, linearise

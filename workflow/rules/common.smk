@@ -8,6 +8,7 @@ from snakemake.utils import validate
 
 from cvbvs import aot
 from cvbvs.dataset import format_number
+from cvbvs.paper.vocabulary import TABLE_STUDIES
 from cvbvs.plots.registry import PAPER_FIGURES
 from cvbvs.profile import ProfileError
 from cvbvs.studies import batch_job_spec, load_studies
@@ -124,11 +125,9 @@ def point_of(wildcards):
 MAP_SOURCES = [str(PACKAGE / "analysis" / "regime_map.py")]
 ANALYSIS_SOURCES = sorted(str(p) for p in (PACKAGE / "analysis").glob("*.py")
                           if str(p) not in MAP_SOURCES) + [
-    str(PACKAGE / "data" / "paper_tables.md")
+    str(PACKAGE / "paper" / "paper_tables.md"), str(PACKAGE / "paper" / "vocabulary.py")
 ]
-
-# Table number -> the study it is built from (Tables 2-5 of the paper).
-TABLE_STUDIES = {2: "kbN", 3: "mu", 4: "fp", 5: "dx"}
+# TABLE_STUDIES (table number -> the study it is built from) is the paper's fact, imported.
 
 
 def analysed_file(study, omega_key):
@@ -149,7 +148,9 @@ def all_tables():
 
 # --- figures -------------------------------------------------------------------------------
 
-PLOT_SOURCES = sorted(str(p) for p in (PACKAGE / "plots").glob("*.py"))
+PLOT_SOURCES = sorted(str(p) for p in (PACKAGE / "plots").glob("*.py")) + [
+    str(PACKAGE / "paper" / "vocabulary.py")
+]
 _CONFIGURED = {(p.study, p.omega_key) for p in POINTS.values()}
 
 
@@ -189,9 +190,10 @@ def all_maps():
 BOOK_DIR = Path(workflow.basedir) / "book"
 BOOK_SOURCES = sorted(str(p) for p in BOOK_DIR.rglob("*") if p.is_file()
                       and "_build" not in p.parts and "__pycache__" not in p.parts)
-REPORT_SOURCES = sorted(str(p) for p in (PACKAGE / "report").glob("*.py")) + [
-    str(PACKAGE / "claims.py"), str(PACKAGE / "claims.yaml")
-]
+# The paper's facts: the vocabulary, the claims (their words and how they are judged).
+PAPER_SOURCES = sorted(str(p) for p in (PACKAGE / "paper").rglob("*")
+                       if p.suffix in (".py", ".yaml", ".md") and "__pycache__" not in p.parts)
+REPORT_SOURCES = sorted(str(p) for p in (PACKAGE / "report").glob("*.py")) + PAPER_SOURCES
 BOOK_HTML = "results/book/_build/html/index.html"
 
 

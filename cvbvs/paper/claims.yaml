@@ -1,10 +1,10 @@
 # Claims of Zhou et al. (2016), MSSP, "Nonlinear dynamic analysis for coupled vehicle-bridge
 # vibration system on nonlinear foundation", claim by claim, in paper order.
 #
-# Read and validated by cvbvs.claims.load_claims(); compared with our data by
-# cvbvs.claims.evaluate() (interval and point claims) and evaluate_trend() (trend, general).
+# Read and validated by cvbvs.paper.claims.load_claims(); compared with our data by
+# cvbvs.paper.claims.evaluate() (interval and point claims) and evaluate_trend() (trend, general).
 #
-# Fields (see cvbvs/claims.py for the vocabulary):
+# Fields (see cvbvs/paper/vocabulary.py for the vocabulary):
 #   id        section-w<omega>-<n> for claims at one omega, section-g<n> for comparisons
 #             across omegas, abstract-<n>, conclusions-<n>
 #   section   abstract | 3.1 ... 3.5 | 4 (conclusions)
@@ -17,7 +17,7 @@
 #   bounds    closed | open | half-open as printed ("[a, b]", "a < x < b", "x > a"); half-open
 #             names its open end in open_end.  One-sided claims take the sweep end as the other
 #             bound (said in the note).
-#   motion    period_K | periodic | quasi_periodic | chaotic | mixed, or a list of them
+#   motion    period-K | periodic | quasi-periodic | chaotic | mixed, or a list of them
 #             ("various types of motions including ...")
 #   exceptions  values the paper names as exceptions inside an interval (each has its own point
 #             claim); evaluate() leaves them out of the interval's fraction
@@ -26,7 +26,7 @@
 #             usually a figure caption or page number the PDF extraction put in the sentence)
 #   note      typos and their correction, contradictions, ambiguity, how it is encoded
 #   testable, how / why_not, hook   for trend and general claims; hook names a function of
-#             cvbvs.claims.TREND_HOOKS and its parameters.
+#             cvbvs.paper.claims.TREND_HOOKS and its parameters.
 # Tables 2-5 list main frequency components, not motion types, and are not encoded as claims;
 # where they contradict a text claim the note says so (shared/paper/tables.md).
 
@@ -49,7 +49,7 @@ claims:
   note: "Jumps are tested separately (3.2-w1.58-4, 3.3-w1.95-3)."
   testable: true
   how: "the kbN sweeps and the mu sweeps (any omega) each contain periodic, quasi-periodic and chaotic values"
-  hook: {name: types_present, studies: [kbN, mu], types: [periodic, quasi_periodic, chaotic]}
+  hook: {name: types_present, studies: [kbN, mu], types: [periodic, quasi-periodic, chaotic]}
 - id: "abstract-3"
   section: abstract
   study: dx
@@ -124,7 +124,7 @@ claims:
   lower: 2.945e+10
   upper: 4.418e+10
   bounds: closed
-  motion: period_5
+  motion: period-5
   variable: both
   quote: "In the interval [2.945, 4.418]×1010, the coupled system presents periodic-5 motion and only five points are shown in bifurcation diagram."
   note: "The next sentence says the 3-D spectrum shows 'the frequency multiplication components (f, 2f, 3f, 4f)', and Table 2 (2.945-14.725) lists only f, 2f, 3f, 4f: a period-5 response would show f/5 sub-harmonics. Internally inconsistent."
@@ -148,7 +148,7 @@ claims:
   lower: 17.67e+10
   upper: 27.978e+10
   bounds: closed
-  motion: period_2
+  motion: period-2
   variable: both
   quote: "Increasing the kbN, periotic-2 motion occurs in the range of [17.67, 27.978]×1010, expect a few points where the motions become quasi-periodic and periodic-8 motions."
   note: "'periotic' = periodic, 'expect' = except. The positions of the quasi-periodic and periodic-8 exceptions are not given. 27.978 < kbN < 29.45 (one grid step) not described."
@@ -160,7 +160,7 @@ claims:
   lower: 29.45e+10
   upper: 57.428e+10
   bounds: closed
-  motion: [period_1, period_3, period_5, period_6, quasi_periodic]
+  motion: [period-1, period-3, period-5, period-6, quasi-periodic]
   variable: both
   quote: "By further increasing the nonlinear support stiffness, the CVBVS exists various types of motions, including periodic-1, periodic-3, periodic-5, periodic-6 and quasi-periodic motions are displayed in the interval [29.45, 57.428]×1010."
   note: "Encoded as a list: agrees when >= 80 % of the values carry one of the listed types and at least two different types occur."
@@ -171,7 +171,7 @@ claims:
   kind: point
   lower: 55.955e+10
   upper: 55.955e+10
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "The vibration responses of the CVBVS at kbN=55.955×1010 are displayed in Fig. 6. In can be seen from figures that the coupled system is quasi-periodic motion, and the f and 2 f are the main frequency components."
   note: "Fig. 6. Also claimed: f and 2f are the main spectral components, and the Poincaré map of Fig. 6(d1) is a closed curve."
 - id: "3.2-w1.95-6"
@@ -193,7 +193,7 @@ claims:
   lower: 83.933e+10
   upper: 89.823e+10
   bounds: closed
-  motion: period_3
+  motion: period-3
   variable: both
   quote: "through periodic-3 motion in the range of [83.933, 89.833]×1010"
   note: "Typo: 89.833 should read 89.823 (k = 61 on the 1.4725e10 grid; the next sentence prints 89.823). Encoded with 89.823."
@@ -227,7 +227,7 @@ claims:
   lower: 117.8e+10
   upper: 170.81e+10
   bounds: closed
-  motion: period_1
+  motion: period-1
   exceptions: [117.8e+10, 119.273e+10]
   variable: both
   quote: "Beyond that, a dominate periodic-1 motion is observed in the range of [117.8, 170.81]×1010, expect at kbN=117.8×1010 and kbN=119.273×1010, where the coupled system displays quasi-periodic and periodic-5 characteristics."
@@ -239,7 +239,7 @@ claims:
   kind: point
   lower: 117.8e+10
   upper: 117.8e+10
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "expect at kbN=117.8×1010 and kbN=119.273×1010, where the coupled system displays quasi-periodic and periodic-5 characteristics."
   note: "Respectively: quasi-periodic at 117.8e10 (also the open end of the chaotic interval 3.2-w1.95-8)."
 - id: "3.2-w1.95-12"
@@ -249,7 +249,7 @@ claims:
   kind: point
   lower: 119.273e+10
   upper: 119.273e+10
-  motion: period_5
+  motion: period-5
   quote: "expect at kbN=117.8×1010 and kbN=119.273×1010, where the coupled system displays quasi-periodic and periodic-5 characteristics."
   note: "Respectively: periodic-5 at 119.273e10."
 - id: "3.2-w1.95-13"
@@ -260,7 +260,7 @@ claims:
   lower: 172.283e+10
   upper: 206.15e+10
   bounds: closed
-  motion: period_2
+  motion: period-2
   variable: both
   quote: "Increasing the nonlinear support stiffness even further, the typical characteristic of periodic-2 motion is shown in the range of [172.283, 206.15]×1010, expect a few points where it presents periodic-4 motion."
   note: "The positions of the periodic-4 exceptions are not given."
@@ -271,7 +271,7 @@ claims:
   kind: point
   lower: 176.7e+10
   upper: 176.7e+10
-  motion: period_2
+  motion: period-2
   quote: "The related periodic-2 motion at kbN=176.7×1010 are shown in Fig. 8 by waveform, frequency, phase diagram and Poincaré map."
   note: "Fig. 8's caption prints kbN = 17.67e10 (claim 3.2-w1.95-15). The text's 176.7e10 lies in the periodic-2 interval [172.283, 206.15]e10 and is taken as the intended value."
 - id: "3.2-w1.95-15"
@@ -281,7 +281,7 @@ claims:
   kind: point
   lower: 17.67e+10
   upper: 17.67e+10
-  motion: period_2
+  motion: period-2
   quote: "Fig. 8. Periodic-2 motion at kbN=17.67×1010"
   note: "Typo (probably): the caption's 17.67e10 against the text's 176.7e10 (claim 3.2-w1.95-14). Kept as a claim of its own because 17.67e10 is also the lower end of the periodic-2 interval [17.67, 27.978]e10 and the open upper end of the chaotic interval (5.89, 17.67)e10, so both readings can be tested."
 
@@ -294,7 +294,7 @@ claims:
   note: "About Fig. 9 (omega = 1.58 and 3.15). The jump part is tested by 3.2-w1.58-4."
   testable: true
   how: "the kbN sweeps at omega = 1.58 and at omega = 3.15 each contain periodic, quasi-periodic and chaotic values"
-  hook: {name: types_present, studies: [kbN], omegas: [1.58, 3.15], types: [periodic, quasi_periodic, chaotic], per: dataset}
+  hook: {name: types_present, studies: [kbN], omegas: [1.58, 3.15], types: [periodic, quasi-periodic, chaotic], per: dataset}
 - id: "3.2-w1.58-1"
   section: "3.2"
   study: kbN
@@ -314,7 +314,7 @@ claims:
   lower: 11.78e+10
   upper: 22.088e+10
   bounds: closed
-  motion: period_3
+  motion: period-3
   quote: "As the nonlinear support stiffness is increased from kbN=11.78×1010 to kbN=22.088×1010, the system displays a simple periodic-3 motion"
   note: "'from ... to' encoded as closed; 11.78e10 is also the upper end of the chaotic interval 3.2-w1.58-1."
 - id: "3.2-w1.58-3"
@@ -325,7 +325,7 @@ claims:
   lower: 22.088e+10
   upper: 48.593e+10
   bounds: closed
-  motion: period_1
+  motion: period-1
   quote: "thereafter with a periodic-1 motion in the interval [22.088, 48.593]×1010, where system exists obviously jump discontinuous phenomenon."
 - id: "3.2-w1.58-4"
   section: "3.2"
@@ -347,7 +347,7 @@ claims:
   lower: 50.065e+10
   upper: 61.845e+10
   bounds: closed
-  motion: [quasi_periodic, chaotic]
+  motion: [quasi-periodic, chaotic]
   quote: "As kbN is increased further, the quasi-periodic motion and chaotic motion are observed in the interval [50.065, 61.845]×1010."
 - id: "3.2-w1.58-6"
   section: "3.2"
@@ -357,7 +357,7 @@ claims:
   lower: 63.318e+10
   upper: 159.03e+10
   bounds: closed
-  motion: [period_1, period_2, period_3, period_4]
+  motion: [period-1, period-2, period-3, period-4]
   quote: "Then the coupled system presents different types of motions, such as periodic-1 motion, periodic-2 motion, periodic-3 motion and periodic-4 motion in the range of [63.318, 159.03]×1010 where the motion repeatedly jumps from one to the other."
   note: "Table 2 (67.735-197.315) lists integer harmonics only (period-1), far coarser than the text."
 - id: "3.2-w1.58-7"
@@ -378,7 +378,7 @@ claims:
   lower: 166.393e+10
   upper: 175.228e+10
   bounds: closed
-  motion: period_1
+  motion: period-1
   quote: "through periodic-1 motion in the range of [166.393, 175.228]×1010"
 - id: "3.2-w1.58-9"
   section: "3.2"
@@ -398,7 +398,7 @@ claims:
   lower: 184.063e+10
   upper: 206.15e+10
   bounds: closed
-  motion: period_2
+  motion: period-2
   quote: "Whereafter, a direct transition to periodic-2 motion in the interval [184.063, 206.15]×1010."
 - id: "3.2-g2"
   section: "3.2"
@@ -435,7 +435,7 @@ claims:
   lower: 2.945e+10
   upper: 7.363e+10
   bounds: closed
-  motion: quasi_periodic
+  motion: quasi-periodic
   exceptions: [7.363e+10]
   variable: yb1
   quote: "In the interval [2.945, 7.363]×1010, quasi-periodic motion is observed followed by a periodic-5 motion at kbN=7.363×1010."
@@ -447,7 +447,7 @@ claims:
   kind: point
   lower: 7.363e+10
   upper: 7.363e+10
-  motion: period_5
+  motion: period-5
   variable: yb1
   quote: "followed by a periodic-5 motion at kbN=7.363×1010."
   note: "Contradiction: 7.363e10 is also the closed upper end of the quasi-periodic interval [2.945, 7.363]e10."
@@ -459,7 +459,7 @@ claims:
   lower: 8.835e+10
   upper: 48.593e+10
   bounds: closed
-  motion: [period_1, chaotic]
+  motion: [period-1, chaotic]
   variable: yb1
   quote: "As the nonlinear support stiffness is increase further, the coupled system presents periodic-1 motion and chaotic motion in the range of [8.835, 48.593]×1010 where the motion exchanges alternately from one to the other."
 - id: "3.2-w3.15-4"
@@ -470,7 +470,7 @@ claims:
   lower: 50.065e+10
   upper: 133.998e+10
   bounds: closed
-  motion: period_1
+  motion: period-1
   variable: yb1
   quote: "After a range of periodic-1 motion in the interval [50.065, 133.998]×1010"
 - id: "3.2-w3.15-5"
@@ -481,10 +481,10 @@ claims:
   lower: 136.943e+10
   upper: 159.03e+10
   bounds: closed
-  motion: period_4
+  motion: period-4
   variable: yb1
   quote: "the system shows periodic-4 motion dominantly in the range of [136.943, 159.03]×1010, and the motion frequently changes from one to the other."
-  note: "'dominantly' period-4 although 'the motion frequently changes': encoded as period_4 (>= 80 % to agree)."
+  note: "'dominantly' period-4 although 'the motion frequently changes': encoded as period-4 (>= 80 % to agree)."
 - id: "3.2-w3.15-6"
   section: "3.2"
   study: kbN
@@ -494,7 +494,7 @@ claims:
   upper: 206.15e+10
   bounds: half-open
   open_end: lower
-  motion: quasi_periodic
+  motion: quasi-periodic
   variable: yb1
   quote: "When kbN > 159.03×1010, typical characteristic of quasi-periodic motion is presented."
   note: "One-sided; the upper bound 206.15e10 is the end of the sweep."
@@ -573,7 +573,7 @@ claims:
   lower: 1.858e-02
   upper: 3.397e-02
   bounds: closed
-  motion: period_1
+  motion: period-1
   exceptions: [1.911e-02, 1.964e-02]
   quote: "As the mass ratio is increased, the motion of the coupled system becomes dominantly periodic-1 with an obvious jump discontinuity at μ=2.123×10−2 in the range of [1.858, 3.397]×10−2, expects a few points, namely, μ=1.911×10−2 and μ=1.964×10−2, where the motions become periodic-8 and periodic-5."
   note: "'expects' = except. 1.858e-2 also closes the chaotic interval 3.3-w1.95-1."
@@ -596,7 +596,7 @@ claims:
   kind: point
   lower: 1.911e-02
   upper: 1.911e-02
-  motion: period_8
+  motion: period-8
   quote: "namely, μ=1.911×10−2 and μ=1.964×10−2, where the motions become periodic-8 and periodic-5."
   note: "Respectively: periodic-8 at 1.911e-2."
 - id: "3.3-w1.95-5"
@@ -606,7 +606,7 @@ claims:
   kind: point
   lower: 1.964e-02
   upper: 1.964e-02
-  motion: period_5
+  motion: period-5
   quote: "namely, μ=1.911×10−2 and μ=1.964×10−2, where the motions become periodic-8 and periodic-5."
   note: "Respectively: periodic-5 at 1.964e-2."
 - id: "3.3-w1.95-6"
@@ -617,7 +617,7 @@ claims:
   lower: 3.45e-02
   upper: 3.822e-02
   bounds: closed
-  motion: [quasi_periodic, chaotic]
+  motion: [quasi-periodic, chaotic]
   quote: "For the mass ratio in the range of [3.45, 4.352]×10−2, the system shows quasiperiodic and chaotic motion in the interval [3.45, 3.822]×10−2"
   note: "The framing range [3.45, 4.352] is split into the three sub-claims 3.3-w1.95-6, -7, -8. 3.397 < mu < 3.45 (one grid step) not described."
 - id: "3.3-w1.95-7"
@@ -648,7 +648,7 @@ claims:
   kind: point
   lower: 3.45e-02
   upper: 3.45e-02
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "The corresponding dynamic responses of the CVBVS are illustrated in Fig. 11 at μ=3.45×10−2 by waveform, frequency, phase diagram and Poincaré map, which indicates that the CVBVS displays a quasi-periodic motion."
   note: "Fig. 11."
 - id: "3.3-w1.95-10"
@@ -659,7 +659,7 @@ claims:
   lower: 4.406e-02
   upper: 4.883e-02
   bounds: closed
-  motion: period_1
+  motion: period-1
   quote: "Increasing the mass ratio causes the motion of the coupled system to become simple periodic-1 in the range of [4.406, 4.883]×10−2"
 - id: "3.3-w1.95-11"
   section: "3.3"
@@ -669,7 +669,7 @@ claims:
   lower: 4.883e-02
   upper: 5.149e-02
   bounds: open
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "and quasi-periodic at 4.883×10−2 < μ < 5.149×10−2."
 - id: "3.3-w1.95-12"
   section: "3.3"
@@ -679,7 +679,7 @@ claims:
   lower: 5.149e-02
   upper: 6.741e-02
   bounds: closed
-  motion: period_3
+  motion: period-3
   exceptions: [5.945e-02, 6.211e-02, 6.317e-02]
   quote: "Increasing the mass ratio further causes the motion to be dominate periodic-3 in the interval [5.149, 6.741]×10−2, expect for a few points where the system displays quasi-periodic motion at μ=5.945×10−2, μ=6.211×10−2 and μ=6.317×10−2."
   note: "REPRODUCTION-NOTES found no reading of the parameters that gives period-3 at 5.573e-2 (claim 3.3-w1.95-16)."
@@ -690,7 +690,7 @@ claims:
   kind: point
   lower: 5.945e-02
   upper: 5.945e-02
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "expect for a few points where the system displays quasi-periodic motion at μ=5.945×10−2, μ=6.211×10−2 and μ=6.317×10−2."
 - id: "3.3-w1.95-14"
   section: "3.3"
@@ -699,7 +699,7 @@ claims:
   kind: point
   lower: 6.211e-02
   upper: 6.211e-02
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "expect for a few points where the system displays quasi-periodic motion at μ=5.945×10−2, μ=6.211×10−2 and μ=6.317×10−2."
 - id: "3.3-w1.95-15"
   section: "3.3"
@@ -708,7 +708,7 @@ claims:
   kind: point
   lower: 6.317e-02
   upper: 6.317e-02
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "expect for a few points where the system displays quasi-periodic motion at μ=5.945×10−2, μ=6.211×10−2 and μ=6.317×10−2."
 - id: "3.3-w1.95-16"
   section: "3.3"
@@ -717,7 +717,7 @@ claims:
   kind: point
   lower: 5.573e-02
   upper: 5.573e-02
-  motion: period_3
+  motion: period-3
   quote: "The related vibration responses of the CVBVS at μ=5.573×10−2 are shown in Fig. 12. It can be seen from figures that the system presents typical periodic-3 motion."
   note: "Fig. 12."
 - id: "3.3-w1.95-17"
@@ -739,7 +739,7 @@ claims:
   kind: point
   lower: 7.006e-02
   upper: 7.006e-02
-  motion: period_1
+  motion: period-1
   quote: "expect a periodic-1 motion at μ=7.006×10−2."
 - id: "3.3-w1.95-19"
   section: "3.3"
@@ -748,7 +748,7 @@ claims:
   kind: point
   lower: 7.113e-02
   upper: 7.113e-02
-  motion: period_4
+  motion: period-4
   quote: "And then the system shows different types of motion including periodic-4 at μ=7.113×10−2 and μ=7.166×10−2"
 - id: "3.3-w1.95-20"
   section: "3.3"
@@ -757,7 +757,7 @@ claims:
   kind: point
   lower: 7.166e-02
   upper: 7.166e-02
-  motion: period_4
+  motion: period-4
   quote: "And then the system shows different types of motion including periodic-4 at μ=7.113×10−2 and μ=7.166×10−2"
 - id: "3.3-w1.95-21"
   section: "3.3"
@@ -767,7 +767,7 @@ claims:
   lower: 7.219e-02
   upper: 9.0e-02
   bounds: closed
-  motion: period_1
+  motion: period-1
   exceptions: [8.758e-02]
   quote: "periodic-1 in the range of [7.219, 9.0]×10−2 and periodic-9 at μ=8.758×10−2, where the periodic-1 motion is the predominant response."
   note: "9.0e-2 is the sweep's end label, off the grid (8.971e-2 is the last grid value of the pipeline)."
@@ -778,7 +778,7 @@ claims:
   kind: point
   lower: 8.758e-02
   upper: 8.758e-02
-  motion: period_9
+  motion: period-9
   quote: "and periodic-9 at μ=8.758×10−2"
 - id: "3.3-w1.95-23"
   section: "3.3"
@@ -946,7 +946,7 @@ claims:
   note: "The region is not printed. Read as the top of the sweep above every chaotic interval the paper names at any omega (chaos to 7.431e-2 at omega = 1.15): from 7.484e-2 (the next grid value, 141 steps) to the end. At omega = 1.95 the text itself has periodic-9 at 8.758e-2 there."
   testable: true
   how: "at every omega at least 80 % of the mu values in [7.484, 9.0]e-2 are period-1"
-  hook: {name: region_motion, studies: [mu], motion: period_1}
+  hook: {name: region_motion, studies: [mu], motion: period-1}
 
 # ------------------------------------------------------------------ 3.4 fp, omega = 1.95 (Fig. 15, y2 and yb1)
 - id: "3.4-w1.95-1"
@@ -957,7 +957,7 @@ claims:
   lower: 0.5e-02
   upper: 0.926e-02
   bounds: closed
-  motion: period_1
+  motion: period-1
   exceptions: [0.5e-02, 0.547e-02, 0.757e-02]
   variable: both
   quote: "In the interval [0.5, 0.926]×10−2, the coupled system displays periodic-1 motion, expect for a few points where the periodic-8 motion at fp=0.5×10−2 and quasi-periotic motion at fp=0.547×10−2 and fp=0.757×10−2 are presented."
@@ -969,7 +969,7 @@ claims:
   kind: point
   lower: 0.5e-02
   upper: 0.5e-02
-  motion: period_8
+  motion: period-8
   variable: both
   quote: "the periodic-8 motion at fp=0.5×10−2"
   note: "0.5e-2 is off the grid: compared with the first grid value (0.505e-2)."
@@ -980,7 +980,7 @@ claims:
   kind: point
   lower: 0.547e-02
   upper: 0.547e-02
-  motion: quasi_periodic
+  motion: quasi-periodic
   variable: both
   quote: "quasi-periotic motion at fp=0.547×10−2 and fp=0.757×10−2"
 - id: "3.4-w1.95-4"
@@ -990,7 +990,7 @@ claims:
   kind: point
   lower: 0.757e-02
   upper: 0.757e-02
-  motion: quasi_periodic
+  motion: quasi-periodic
   variable: both
   quote: "quasi-periotic motion at fp=0.547×10−2 and fp=0.757×10−2"
 - id: "3.4-w1.95-5"
@@ -1000,7 +1000,7 @@ claims:
   kind: point
   lower: 0.926e-02
   upper: 0.926e-02
-  motion: period_1
+  motion: period-1
   quote: "The related dynamic responses of the coupled system at fp=0.926×102 are illustrated in Fig. 16, which demonstrates that the coupled system is in a periodic-1 motion at this excitation amplitude."
   note: "Typo: 'fp=0.926×10²' should read ×10⁻² (Fig. 16's caption prints 0.926×10−2). The caption says only 'Period motion'."
 - id: "3.4-w1.95-6"
@@ -1011,7 +1011,7 @@ claims:
   lower: 0.968e-02
   upper: 1.136e-02
   bounds: closed
-  motion: period_3
+  motion: period-3
   variable: both
   quote: "As the excitation amplitude is increased, the motion of the coupled system is the periodic-3 in the range of [0.968, ... 1.136]×10−2."
   note: "Table 4 (0.673-1.431 at omega = 1.95) lists f, 2f, 3f only, no f/3."
@@ -1023,7 +1023,7 @@ claims:
   lower: 1.136e-02
   upper: 1.557e-02
   bounds: open
-  motion: [period_6, quasi_periodic]
+  motion: [period-6, quasi-periodic]
   variable: both
   quote: "Further increase of the excitation amplitude results in different types motion including periodic-6, quasi-periodic, and the responses repeatedly jump from one to the other at 1.136×10−2 < fp < 1.557×10−2."
 - id: "3.4-w1.95-8"
@@ -1033,7 +1033,7 @@ claims:
   kind: point
   lower: 1.388e-02
   upper: 1.388e-02
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "The waveform, frequency, phase diagram and Poincaré map of the CVBVS at fp=1.388×10−2 are displayed in Fig. 17, which demonstrates the coupled system undergoes quasiperiodic motion."
   note: "Fig. 17."
 - id: "3.4-w1.95-9"
@@ -1080,7 +1080,7 @@ claims:
   lower: 2.062e-02
   upper: 2.482e-02
   bounds: closed
-  motion: period_1
+  motion: period-1
   exceptions: [2.146e-02]
   variable: both
   quote: "In the interval [2.062, 2.482]×10−2, the periodic-1 motion is observed, expect a point where it is periodic-4 motion at fp=2.146×10−2."
@@ -1091,7 +1091,7 @@ claims:
   kind: point
   lower: 2.146e-02
   upper: 2.146e-02
-  motion: period_4
+  motion: period-4
   variable: both
   quote: "expect a point where it is periodic-4 motion at fp=2.146×10−2."
 - id: "3.4-w1.95-14"
@@ -1139,7 +1139,7 @@ claims:
   upper: 4.081e-02
   bounds: half-open
   open_end: lower
-  motion: period_1
+  motion: period-1
   variable: both
   quote: "Beyond that, the motion of the coupled system returns to periodic-1 and maintains that until fp=4.081×10−2."
   note: "Lower bound implied: after the chaotic interval ending at 3.366e-2."
@@ -1161,7 +1161,7 @@ claims:
   lower: 4.123e-02
   upper: 5.386e-02
   bounds: closed
-  motion: quasi_periodic
+  motion: quasi-periodic
   variable: both
   quote: "In the interval [4.123, 5.386]×10−2, the quasi-periodic motion is the predominate response."
   note: "'predominate' = predominant; period-2 and period-3 also occur there (claim 3.4-w1.95-20)."
@@ -1173,7 +1173,7 @@ claims:
   lower: 4.123e-02
   upper: 5.386e-02
   bounds: closed
-  motion: [quasi_periodic, period_2, period_3]
+  motion: [quasi-periodic, period-2, period-3]
   variable: both
   quote: "In addition, periodic-2 motion and periodic-3 motion are observed, and the motions frequency change from one to the other."
   note: "Same interval as 3.4-w1.95-19, encoded as a list (quasi-periodic with period-2 and period-3)."
@@ -1186,7 +1186,7 @@ claims:
   upper: 5.7e-02
   bounds: half-open
   open_end: lower
-  motion: period_1
+  motion: period-1
   variable: both
   quote: "Further increase of the excitation amplitude, the system returns to periodic-1 motion."
   note: "One-sided and unprinted: after 5.386e-2 up to the sweep's end label 5.7e-2 (off the grid; the pipeline's last value is 5.680e-2)."
@@ -1216,7 +1216,7 @@ claims:
   lower: 0.5e-02
   upper: 2.483e-02
   bounds: closed
-  motion: period_1
+  motion: period-1
   quote: "In Fig. 19 (a1), when the rotational speed is low the second order resonance frequency (about ω=1.95), the coupled system shows periodic-1 motion in the interval [0.5, 2.483]×10−2."
   note: "2.483 and 2.482 (Sec. 3.4 at omega = 1.95) are the same grid value (59 steps). Variable not stated for Fig. 19 (probably yb1)."
 - id: "3.4-w1.15-2"
@@ -1227,7 +1227,7 @@ claims:
   lower: 2.525e-02
   upper: 2.945e-02
   bounds: open
-  motion: [periodic, quasi_periodic, chaotic]
+  motion: [periodic, quasi-periodic, chaotic]
   quote: "it can be clearly found that the periodic motion, quasi-periodic motion and chaotic motion exist, and the motions frequently change from one to the other at 2.525×10−2 < fp < 2.945×10−2."
 - id: "3.4-w1.15-3"
   section: "3.4"
@@ -1247,7 +1247,7 @@ claims:
   lower: 4.25e-02
   upper: 4.418e-02
   bounds: closed
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "after a narrow interval [4.25, 4.418]×10−2 where the coupled system displays predominantly quasi-periodic motion"
   note: "4.418e-2 also opens the period-1 interval 3.4-w1.15-5."
 - id: "3.4-w1.15-5"
@@ -1258,7 +1258,7 @@ claims:
   lower: 4.418e-02
   upper: 4.965e-02
   bounds: closed
-  motion: period_1
+  motion: period-1
   quote: "the motion of the CVBVS becomes periodic-1 motion in the range of [4.418, 4.965]×10−2."
 - id: "3.4-w1.15-6"
   section: "3.4"
@@ -1269,7 +1269,7 @@ claims:
   upper: 5.7e-02
   bounds: half-open
   open_end: lower
-  motion: [chaotic, quasi_periodic, period_1, period_3]
+  motion: [chaotic, quasi-periodic, period-1, period-3]
   quote: "When fp > 4.965×10−2, the system exhibits different types of motions, such as chaotic motion, quasi-periodic motion, periodic-1 motion and periodic-3 motion."
   note: "One-sided; the upper bound is the sweep's end label 5.7e-2."
 - id: "3.4-w3.15-1"
@@ -1280,7 +1280,7 @@ claims:
   lower: 0.5e-02
   upper: 1.893e-02
   bounds: closed
-  motion: period_1
+  motion: period-1
   exceptions: [0.968e-02, 1.01e-02]
   quote: "In Fig. 19 (a2), in the range of [0.5, 1.893]×10−2, the coupled system shows a simple periodic-1 motion followed by a periodic-3 motion at fp=0.968×10−2 and quasi-periodic motion at fp=1.01×10−2."
   note: "'followed by' although both points lie inside the interval: read as period-1 with two exceptions (point claims 3.4-w3.15-2 and -3)."
@@ -1291,7 +1291,7 @@ claims:
   kind: point
   lower: 0.968e-02
   upper: 0.968e-02
-  motion: period_3
+  motion: period-3
   quote: "followed by a periodic-3 motion at fp=0.968×10−2 and quasi-periodic motion at fp=1.01×10−2."
 - id: "3.4-w3.15-3"
   section: "3.4"
@@ -1300,7 +1300,7 @@ claims:
   kind: point
   lower: 1.01e-02
   upper: 1.01e-02
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "followed by a periodic-3 motion at fp=0.968×10−2 and quasi-periodic motion at fp=1.01×10−2."
 - id: "3.4-w3.15-4"
   section: "3.4"
@@ -1310,7 +1310,7 @@ claims:
   lower: 1.935e-02
   upper: 3.029e-02
   bounds: closed
-  motion: [period_1, quasi_periodic]
+  motion: [period-1, quasi-periodic]
   quote: "As the excitation amplitude is increased further, the coupled system follows the periodic-1 motion route to quasi-periodic motion in the internal [1.935, 3.029]×10−2"
   note: "'internal' = interval. 'Route' read as period-1 giving way to quasi-periodic: encoded as a list. The exception the sentence names, fp = 4.754e-2, lies outside this interval (claim 3.4-w3.15-5). 3.029 < fp <= 3.715 not described."
 - id: "3.4-w3.15-5"
@@ -1320,7 +1320,7 @@ claims:
   kind: point
   lower: 4.754e-02
   upper: 4.754e-02
-  motion: period_5
+  motion: period-5
   quote: "expect a point where the motion is periodic-5 at fp=4.754×10−2."
   note: "Typo or misplaced: named as the exception inside [1.935, 3.029]e-2, which does not contain it; 4.754e-2 (113 steps) is on the grid but lies where the text says the system 'only exhibits periodic-1 motion' (after 4.46e-2). No on-grid value inside [1.935, 3.029] reads like it. Encoded as printed."
 - id: "3.4-w3.15-6"
@@ -1343,7 +1343,7 @@ claims:
   upper: 5.7e-02
   bounds: half-open
   open_end: lower
-  motion: period_1
+  motion: period-1
   quote: "The coupled system only exhibits periodic-1 motion, and the system experiences different jump discontinuous phenomena."
   note: "Interval not printed: read as after the chaotic interval (3.715, 4.46) to the sweep's end label 5.7e-2 (Table 4: 4.544-5.7, f, 2f, 3f). Contradicts the periodic-5 point at 4.754e-2 (claim 3.4-w3.15-5)."
 - id: "3.4-w3.15-8"
@@ -1412,7 +1412,7 @@ claims:
   lower: -0.5
   upper: -0.375
   bounds: closed
-  motion: period_1
+  motion: period-1
   quote: "For away from the center of beam, it can be seen that the coupled system presents periodic-1 motion in the interval [−0.5, −0.375], and only one point is shown in the bifurcation diagram for every position."
   note: "Variable not stated for Fig. 20. Table 5 puts the boundary at -0.383 (f, 2f, 3f, 4f below it)."
 - id: "3.5-w1.95-2"
@@ -1423,7 +1423,7 @@ claims:
   lower: -0.367
   upper: -0.258
   bounds: closed
-  motion: [quasi_periodic, chaotic]
+  motion: [quasi-periodic, chaotic]
   quote: "As the distance is decreased between the vehicle and excitation, the quasiperiodic and chaotic responses are observed in the interval [−0.367, −0.258]."
 - id: "3.5-w1.95-3"
   section: "3.5"
@@ -1432,7 +1432,7 @@ claims:
   kind: point
   lower: -0.367
   upper: -0.367
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "Fig. 21 presents the quasi-periodic motion at Δx=−0.367 via waveform, frequency, phase diagram and Poincaré map."
   note: "Fig. 21."
 - id: "3.5-w1.95-4"
@@ -1443,7 +1443,7 @@ claims:
   lower: -0.25
   upper: -0.183
   bounds: open
-  motion: [period_3, period_7, quasi_periodic]
+  motion: [period-3, period-7, quasi-periodic]
   quote: "Decreasing the distance sequentially, the coupled system shows different types dynamic responses, namely periodic-3 motion, periodic-7 motion and quasi-periodic motion, which frequently change from one to the other at −0.25 < Δx < −0.183."
 - id: "3.5-w1.95-5"
   section: "3.5"
@@ -1464,7 +1464,7 @@ claims:
   lower: -0.125
   upper: -0.1
   bounds: closed
-  motion: period_3
+  motion: period-3
   quote: "As the distance is decreased further, the motion becomes periodic-3 in the interval [−0.125, −0.1]."
 - id: "3.5-w1.95-7"
   section: "3.5"
@@ -1473,7 +1473,7 @@ claims:
   kind: point
   lower: -0.117
   upper: -0.117
-  motion: period_3
+  motion: period-3
   quote: "A simple periodic-3 motion is observed at Δx=−0.117 in Fig. 22."
   note: "Fig. 22."
 - id: "3.5-w1.95-8"
@@ -1484,7 +1484,7 @@ claims:
   lower: -0.092
   upper: -0.033
   bounds: open
-  motion: [quasi_periodic, chaotic]
+  motion: [quasi-periodic, chaotic]
   quote: "Beyond that, the coupled system follows the quasi-periodic motion route to chaotic motion at −0.092 < Δx < −0.033."
   note: "'Route' (quasi-periodic, then chaotic) encoded as a list; the order is not checked."
 - id: "3.5-w1.95-9"
@@ -1505,7 +1505,7 @@ claims:
   kind: point
   lower: 0.0
   upper: 0.0
-  motion: quasi_periodic
+  motion: quasi-periodic
   quote: "followed by a quasi-periodic motion at Δx=0."
   note: "Contradiction: dx = 0 is also the closed end of the periodic interval [-0.025, 0] (claim 3.5-w1.95-9)."
 - id: "3.5-w1.95-11"
@@ -1584,7 +1584,7 @@ claims:
   quote: "For the coupled system, the jump discontinuous phenomenon, periodic motion, quasi-periodic motion and chaotic behavior are exhibited"
   testable: true
   how: "each of the four studies (any omega) contains periodic, quasi-periodic and chaotic values"
-  hook: {name: types_present, studies: [kbN, mu, fp, dx], types: [periodic, quasi_periodic, chaotic]}
+  hook: {name: types_present, studies: [kbN, mu, fp, dx], types: [periodic, quasi-periodic, chaotic]}
 - id: "conclusions-2"
   section: "4"
   study: general
@@ -1609,7 +1609,7 @@ claims:
   quote: "In addition, the path to periodic motion through quasi-periodic motion or chaotic motion is observed."
   testable: true
   how: "some sweep passes directly from a quasi-periodic or chaotic value to a periodic one"
-  hook: {name: transition, studies: [kbN, mu, fp, dx], from_types: [quasi_periodic, chaotic], to_types: [periodic]}
+  hook: {name: transition, studies: [kbN, mu, fp, dx], from_types: [quasi-periodic, chaotic], to_types: [periodic]}
 - id: "conclusions-5"
   section: "4"
   study: general
