@@ -2,6 +2,7 @@
 #
 # config -> per-value simulation (results/sims) -> per-study datasets (results/datasets)
 #        -> analysed datasets (results/analysed) -> tables and figures (results/tables, figures)
+#        -> the claims' verdicts (results/claims.json) -> the book (results/book)
 # The physics lives in the cvbvs package; the rules only call it.
 
 configfile: "config/config.yaml"
@@ -12,6 +13,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/gather.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/claims.smk"
 include: "workflow/rules/book.smk"
 
 

@@ -115,8 +115,13 @@ MATH_SYMBOLS = {"y1": "$y_1$", "y2": "$y_2$", "kbN": "$k_{bN}$", "mu": r"$\mu$",
 
 #: The paper's Tables 2-5: table number -> the study (swept parameter) it is built from.
 TABLE_STUDIES = {2: "kbN", 3: "mu", 4: "fp", 5: "dx"}
-#: The paper's section about each swept parameter.
+#: The paper's section about each swept parameter, and its title.
 STUDY_SECTIONS = {"kbN": "3.2", "mu": "3.3", "fp": "3.4", "dx": "3.5"}
+STUDY_TITLES = {"kbN": "Nonlinear support stiffness", "mu": "Mass ratio",
+                "fp": "Excitation amplitude", "dx": "Relative position"}
+#: The paper's parameter studies: section, table, symbol and title of each.
+PAPER_STUDIES = {p: {"section": STUDY_SECTIONS[p], "table": n, "symbol": TEXT_SYMBOLS[p],
+                     "title": STUDY_TITLES[p]} for n, p in TABLE_STUDIES.items()}
 #: Sweep ranges as the paper states or implies them (shared/paper/sweeps.md).
 SWEEP_RANGES = {"kbN": (2.945e10, 206.15e10), "mu": (1.6e-2, 9.0e-2),
                 "fp": (0.5e-2, 5.7e-2), "dx": (-0.5, 0.5)}
@@ -143,3 +148,12 @@ JUMP_RELATIVE = 0.3
 CONVERGENCE_RTOL = 0.05
 #: Tolerance when matching a claim's omega with a dataset's ``omega`` attribute.
 OMEGA_TOL = 1e-6
+
+# --------------------------------------------------------------------------- studies
+#: Studies named ``examples-...`` hold the paper's single example points (four-panel
+#: figures), not sweeps: the claims are never judged on them.
+EXAMPLE_PREFIX = "examples-"
+
+
+def is_example(study_name: str) -> bool:
+    return study_name.startswith(EXAMPLE_PREFIX)

@@ -20,6 +20,9 @@ def main(argv=None) -> int:
     a.add_argument("--out", default="results/book/src", help="the source tree to write")
     a.add_argument("--parameters", default=None,
                    help="parameters.json (default: RESULTS/book/parameters.json)")
+    a.add_argument("--claims", default=None,
+                   help="the claims' verdicts (default: RESULTS/claims.json, written by "
+                        "python -m cvbvs.paper.claims)")
     p = sub.add_parser("parameters", help="write parameters.json from a pipeline config")
     p.add_argument("--config", default="config/config.yaml")
     p.add_argument("-o", "--output", default="results/book/parameters.json")
@@ -27,7 +30,8 @@ def main(argv=None) -> int:
     if args.command == "assemble":
         from .assemble import assemble
 
-        out = assemble(args.results, args.book, args.out, parameters=args.parameters)
+        out = assemble(args.results, args.book, args.out, parameters=args.parameters,
+                       claims=args.claims)
         print(f"cvbvs.report: wrote the book sources to {out}")
         return 0
     import yaml

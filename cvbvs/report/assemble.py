@@ -26,6 +26,7 @@ import yaml
 
 from . import dynamics as dyn
 from . import fragments as fr
+from .bookdata import BookData
 
 GENERATED = "_generated"
 #: Hand-written pages that belong to a chapter key and are dropped when it is absent.
@@ -47,7 +48,7 @@ def _write(path: Path, text: str) -> None:
     path.write_text(text, encoding="utf-8")
 
 
-def fragments_of(data: fr.BookData) -> dict[str, str]:
+def fragments_of(data: BookData) -> dict[str, str]:
     """Relative path under _generated -> Markdown."""
     out = {
         "options.md": fr.options_md(data),
@@ -84,7 +85,7 @@ def fragments_of(data: fr.BookData) -> dict[str, str]:
     return out
 
 
-def dynamics_fragments(data: fr.BookData) -> dict[str, str]:
+def dynamics_fragments(data: BookData) -> dict[str, str]:
     """The chapter "Where the dynamics live": maps, continuations, the verdict."""
     summaries, maps = [], []
     for name, path in data.maps.items():
@@ -181,10 +182,10 @@ def _insert_studies(toc: dict, extra: list[str]) -> dict:
 
 
 def assemble(results: str | Path = "results", book: str | Path = "book",
-             out: str | Path = "results/book/src", parameters: str | Path | None = None
-             ) -> Path:
+             out: str | Path = "results/book/src", parameters: str | Path | None = None,
+             claims: str | Path | None = None) -> Path:
     results, book, out = Path(results), Path(book), Path(out)
-    data = fr.BookData(results, parameters)
+    data = BookData(results, parameters, claims)
     if out.exists():
         shutil.rmtree(out)
     shutil.copytree(book, out, ignore=shutil.ignore_patterns("_build", "__pycache__", ".*"))

@@ -32,6 +32,7 @@ rule book:
         figures=all_figures(),
         maps=all_maps(),
         parameters="results/book/parameters.json",
+        claims="results/claims.json",
         config=str(BOOK_DIR / "_config.yml"),
         sources=BOOK_SOURCES,
         code=REPORT_SOURCES,
@@ -43,7 +44,7 @@ rule book:
         """
         (rm -rf results/book/_build \
          && python -m cvbvs.report assemble --results results --book $(dirname {input.config:q}) \
-              --out results/book/src \
+              --claims {input.claims:q} --out results/book/src \
          && jupyter-book build results/book/src --path-output results/book -W -n --keep-going \
         ) > {log} 2>&1
         """

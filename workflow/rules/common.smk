@@ -8,7 +8,7 @@ from snakemake.utils import validate
 
 from cvbvs import aot
 from cvbvs.dataset import format_number
-from cvbvs.paper.vocabulary import TABLE_STUDIES
+from cvbvs.paper.vocabulary import TABLE_STUDIES, is_example
 from cvbvs.plots.registry import PAPER_FIGURES
 from cvbvs.profile import ProfileError
 from cvbvs.studies import batch_job_spec, load_studies
@@ -193,7 +193,7 @@ BOOK_SOURCES = sorted(str(p) for p in BOOK_DIR.rglob("*") if p.is_file()
 # The paper's facts: the vocabulary, the claims (their words and how they are judged).
 PAPER_SOURCES = sorted(str(p) for p in (PACKAGE / "paper").rglob("*")
                        if p.suffix in (".py", ".yaml", ".md") and "__pycache__" not in p.parts)
-REPORT_SOURCES = sorted(str(p) for p in (PACKAGE / "report").glob("*.py")) + PAPER_SOURCES
+REPORT_SOURCES = sorted(str(p) for p in (PACKAGE / "report").rglob("*.py")) + PAPER_SOURCES
 BOOK_HTML = "results/book/_build/html/index.html"
 
 

@@ -1,0 +1,24 @@
+# Stage 4b: the paper's claims judged on the analysed datasets, one verdict per claim, in
+# results/claims.json; the book reads the verdicts from there.  `python -m cvbvs.paper.claims`
+# does the work (cvbvs/paper/claims/studies.py says which studies the claims are judged on).
+
+
+def claims_inputs():
+    """The analysed datasets of every sweep (not example points, maps or continuations), in
+    the config's order of studies and omegas: the order the verdicts are computed in."""
+    return [analysed_file(name, format_number(w)) for name, s in STUDIES.items()
+            if not (s.map or s.continuation or is_example(name)) for w in s.omegas]
+
+
+rule claims:
+    conda:
+        ENV
+    input:
+        analysed=claims_inputs(),
+        code=PAPER_SOURCES,
+    output:
+        "results/claims.json",
+    log:
+        "logs/claims.log",
+    shell:
+        "python -m cvbvs.paper.claims --out {output:q} {input.analysed:q} > {log} 2>&1"
