@@ -48,6 +48,7 @@ def is_periodic(label: str) -> bool:
 
 
 PERIODS = tuple(period_label(k) for k in range(1, MAX_PERIOD + 1))
+PERIOD_1 = PERIODS[0]
 #: Every label a dataset may carry, in the display order of count tables.
 LABELS = PERIODS + (QUASI_PERIODIC, CHAOTIC, TRANSIENT, UNDECIDED, UNBOUNDED)
 LABEL_ORDER = LABELS

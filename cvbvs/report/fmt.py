@@ -94,10 +94,6 @@ def table(headers: Sequence[str], rows: Iterable[Sequence[Any]],
     return "\n".join(out) + "\n"
 
 
-def label_text(label: str) -> str:
-    """A motion name of the claims vocabulary as prose: period_3 -> period-3."""
-    return str(label).replace("period_", "period-").replace("_", "-")
-
 
 def slug(text: str) -> str:
     return re.sub(r"[^a-z0-9]+", "-", str(text).lower()).strip("-")

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from collections import Counter
 
-from ...paper.vocabulary import CONVERGENCE_PARAMETER, PAPER_STUDIES
+from ...paper.vocabulary import (CHAOTIC, CONVERGENCE_PARAMETER, NOT_DECIDED, PAPER_STUDIES,
+                                 PERIOD_1, QUASI_PERIODIC, is_periodic)
 from ..bookdata import BookData, motion_counts
 from ..fmt import num, pct, table
 from .substitutions import substitutions
@@ -43,12 +44,12 @@ def findings_md(data: BookData) -> str:
         parts = []
         for prof, c in by_profile.items():
             n = sum(c.values())
-            higher = sum(v for k, v in c.items() if k.startswith("period-")) - c.get("period-1", 0)
-            parts.append(f"with profile `{prof}`, {c.get('period-1', 0)} of {n} swept values "
-                         f"({pct(c.get('period-1', 0), n)}) are period-1, {higher} have a "
-                         f"higher period, {c.get('quasi-periodic', 0)} are quasi-periodic, "
-                         f"{c.get('chaotic', 0)} chaotic and "
-                         f"{c.get('undecided', 0) + c.get('transient', 0)} undecided or "
+            higher = sum(v for k, v in c.items() if is_periodic(k)) - c.get(PERIOD_1, 0)
+            parts.append(f"with profile `{prof}`, {c.get(PERIOD_1, 0)} of {n} swept values "
+                         f"({pct(c.get(PERIOD_1, 0), n)}) are period-1, {higher} have a "
+                         f"higher period, {c.get(QUASI_PERIODIC, 0)} are quasi-periodic, "
+                         f"{c.get(CHAOTIC, 0)} chaotic and "
+                         f"{sum(c.get(x, 0) for x in NOT_DECIDED)} undecided or "
                          "transient")
         out.append("- **Motions.** " + "; ".join(parts).capitalize()[:1] + "; ".join(parts)[1:]
                    + ".")

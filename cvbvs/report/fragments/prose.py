@@ -7,7 +7,7 @@ from collections import Counter
 from typing import Any, Mapping
 
 from ...paper.vocabulary import SWEEP_RANGES, TEXT_SYMBOLS, display_scale, sort_labels
-from ..fmt import esc, label_text, num, power, scaled, slug
+from ..fmt import esc, num, power, scaled, slug
 
 
 SYMBOLS = TEXT_SYMBOLS
@@ -84,9 +84,9 @@ def claim_target(c: Mapping[str, Any]) -> str:
     """What a claim asserts, in a few words: 'chaotic for 5.89 < kbN < 17.67 (×10¹⁰)'."""
     motion = c.get("motion")
     if isinstance(motion, list):
-        what = " / ".join(label_text(m) for m in motion)
+        what = " / ".join(motion)
     else:
-        what = label_text(motion) if motion else ""
+        what = motion or ""
     study = c["study"]
     if c["kind"] in ("interval", "point") and study in SWEEP_RANGES:
         s = scale_of(study)
@@ -108,10 +108,10 @@ def detail_value(v: Any) -> str:
     if isinstance(v, float):
         return num(v)
     if isinstance(v, list):
-        return ", ".join(label_text(x) if isinstance(x, str) else num(x) for x in v[:8]) \
+        return ", ".join(x if isinstance(x, str) else num(x) for x in v[:8]) \
             + (" …" if len(v) > 8 else "") if v else "none"
     if isinstance(v, str):
-        return label_text(v)
+        return v
     return num(v) if isinstance(v, (int, float)) else str(v)
 
 
@@ -120,7 +120,7 @@ def result_text(r: Mapping[str, Any]) -> str:
     if r["kind"] in ("interval", "point"):
         if not r.get("n_values"):
             return "no grid value to compare"
-        counts = Counter(label_text(s) for s in r.get("labels", []))
+        counts = Counter(r.get("labels", []))
         text = counts_text(counts)
         if r["kind"] == "point" and r.get("nearest") is not None:
             return f"nearest grid value {num(r['nearest'], 6)}: {text}"

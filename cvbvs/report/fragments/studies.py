@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from ...paper.vocabulary import PAPER_STUDIES, VERDICTS, sort_labels
+from ...paper.vocabulary import NOT_DECIDED, PAPER_STUDIES, VERDICTS, sort_labels
 from ..bookdata import (BookData, StudyData, coordinate_values, lyapunov_stats, motion_counts,
                         motion_labels)
 from ..fmt import esc, num, pct, scaled, table
@@ -51,7 +51,7 @@ def motion_sentences(studies: list[StudyData]) -> str:
             c = motion_counts(ds)
             total = sum(c.values())
             top, k = c.most_common(1)[0]
-            decided = total - sum(c.get(x, 0) for x in ("undecided", "transient"))
+            decided = total - sum(c.get(x, 0) for x in NOT_DECIDED)
             line = (f"- `{s.name}` at ω = {num(w)}: {counts_text(c)} "
                     f"({total} values; {decided} decided). The most frequent label is {top} "
                     f"({pct(k, total)}).")

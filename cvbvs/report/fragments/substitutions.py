@@ -2,20 +2,21 @@
 
 from __future__ import annotations
 
-from collections import Counter
 import math
+from collections import Counter
 
-from ...paper.vocabulary import AGREE_FRACTION, CONVERGENCE_PARAMETER, DISAGREE_FRACTION, VERDICTS
-from ..bookdata import BookData, motion_counts
+from ...paper.vocabulary import (AGREE_FRACTION, CHAOTIC, CONVERGENCE_PARAMETER,
+                                 DISAGREE_FRACTION, NOT_DECIDED, PERIOD_1, QUASI_PERIODIC,
+                                 UNBOUNDED, VERDICTS, is_periodic)
 from ...profile import OPTIONS
+from ..bookdata import BookData, motion_counts
 from ..fmt import num, pct
 from .convergence import convergence_numbers
 from .prose import paper_range
 
 
-def substitutions(data: BookData) -> dict[str, str]:
-    """Numbers for MyST ``{{ name }}`` substitutions; every key is always present."""
-    sub: dict[str, str] = {}
+def _table1_and_ranges(data: BookData, sub: dict[str, str]) -> None:
+    """Table 1's implied values, and the paper's swept ranges against them."""
     names = list(data.params["profiles"])
     lit = data.profile(names[0])
     imp = lit["implied"]
@@ -42,7 +43,10 @@ def substitutions(data: BookData) -> dict[str, str]:
     sub["omega_factor"] = (f"{num(imp['omega_of_omega0'] / pw[-1], 3)} … "
                            f"{num(imp['omega_of_omega0'] / pw[0], 3)}") if pw else "n/a"
     sub["kbL_over_pi4"] = num(imp["kbL"] / math.pi**4, 3)
-    # reference point and its linearisation
+
+
+def _reference_point(data: BookData, sub: dict[str, str]) -> None:
+    """The reference point's linearisation: frequencies, where omega sits."""
     ref = data.params.get("reference")
     sub.update({"ref_study": "n/a", "ref_f1": "n/a", "ref_fmax": "n/a",
                 "ref_omega_over_f1": "n/a", "ref_omega": "n/a", "ref_profile": "n/a",
@@ -68,7 +72,10 @@ def substitutions(data: BookData) -> dict[str, str]:
                   for pt in r["linearisation"] for ow in pt["omegas"]]
         if ratios:
             sub["omega_over_f1_max"] = num(max(ratios), 3)
-    # motions
+
+
+def _motions(data: BookData, sub: dict[str, str]) -> None:
+    """How many swept values have each motion (sweeps only, no examples)."""
     counts = Counter()
     for s in data.studies.values():
         if s.parameter == CONVERGENCE_PARAMETER or s.is_example:
@@ -76,17 +83,20 @@ def substitutions(data: BookData) -> dict[str, str]:
         for ds in s.datasets.values():
             counts.update(motion_counts(ds))
     n = sum(counts.values())
-    periodic = sum(v for k, v in counts.items() if k.startswith("period-"))
-    sub.update({"n_points": str(n), "n_period1": str(counts.get("period-1", 0)),
-                "share_period1": pct(counts.get("period-1", 0), n),
-                "n_other_periodic": str(periodic - counts.get("period-1", 0)),
-                "n_quasi": str(counts.get("quasi-periodic", 0)),
-                "n_chaotic": str(counts.get("chaotic", 0)),
-                "n_undecided": str(counts.get("undecided", 0) + counts.get("transient", 0)),
-                "n_unbounded": str(counts.get("unbounded", 0))})
+    periodic = sum(v for k, v in counts.items() if is_periodic(k))
+    sub.update({"n_points": str(n), "n_period1": str(counts.get(PERIOD_1, 0)),
+                "share_period1": pct(counts.get(PERIOD_1, 0), n),
+                "n_other_periodic": str(periodic - counts.get(PERIOD_1, 0)),
+                "n_quasi": str(counts.get(QUASI_PERIODIC, 0)),
+                "n_chaotic": str(counts.get(CHAOTIC, 0)),
+                "n_undecided": str(sum(counts.get(x, 0) for x in NOT_DECIDED)),
+                "n_unbounded": str(counts.get(UNBOUNDED, 0))})
     sub["n_studies"] = str(len(data.studies))
     sub["study_list"] = ", ".join(data.studies)
-    # claims
+
+
+def _claims(data: BookData, sub: dict[str, str]) -> None:
+    """How many claims agree, partly, disagree, cannot be tested."""
     vc = Counter(r["verdict"] for r in data.verdicts.values())
     sub["n_claims"] = str(len(data.claims))
     for v in VERDICTS:
@@ -94,13 +104,19 @@ def substitutions(data: BookData) -> dict[str, str]:
     sub["n_tested"] = str(len(data.claims) - vc.get("not testable", 0))
     sub["agree_fraction"] = pct(AGREE_FRACTION, 1.0)
     sub["disagree_fraction"] = pct(DISAGREE_FRACTION, 1.0)
-    # convergence
+
+
+def _convergence(data: BookData, sub: dict[str, str]) -> None:
+    """Section 3.1: the amplitude at n = 2 against the largest n."""
     conv = convergence_numbers(data)
     sub["conv_n_max"] = str(conv.get("n_max", "n/a"))
     sub["conv_n_list"] = conv.get("n_list", "n/a")
     for v in ("y2", "yb1", "yb_exciter", "yb_midspan"):
         sub[f"conv_{v}_n2"] = conv.get(f"{v}_n2_vs_max", "n/a")
-    # run settings of the reference study
+
+
+def _run_settings(data: BookData, sub: dict[str, str]) -> None:
+    """Run settings of the reference study, the classifier's thresholds, commits."""
     refrec = data.reference_study() or {}
     st = refrec.get("settings", {})
     for k in ("transient_periods", "sampled_periods", "steps_per_period", "dense_per_period",
@@ -116,4 +132,14 @@ def substitutions(data: BookData) -> dict[str, str]:
                for ds in s.datasets.values()}
     sub["git_commit"] = ", ".join(sorted(c[:12] + ("-dirty" if c.endswith("-dirty") else "")
                                          for c in commits if c)) or "unknown"
+
+
+STEPS = (_table1_and_ranges, _reference_point, _motions, _claims, _convergence, _run_settings)
+
+
+def substitutions(data: BookData) -> dict[str, str]:
+    """Numbers for MyST ``{{ name }}`` substitutions; every key is always present."""
+    sub: dict[str, str] = {}
+    for step in STEPS:
+        step(data, sub)
     return sub
