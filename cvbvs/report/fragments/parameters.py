@@ -138,14 +138,18 @@ def _freq_table(point: Mapping[str, Any]) -> str:
                  "rrrrrl")
 
 
+def _linearised(data: BookData):
+    """(name, record, linearisation over the sweep, its middle point) of each study run."""
+    for name, rec in data.params["studies"].items():
+        if name in data.studies:
+            lin = rec["linearisation"]
+            yield name, rec, lin, lin[len(lin) // 2]
+
+
 def frequencies_md(data: BookData) -> str:
     """Natural frequencies per study at the middle of its sweep, and their range over it."""
     out = []
-    for name, rec in data.params["studies"].items():
-        if name not in data.studies:
-            continue
-        lin = rec["linearisation"]
-        mid = lin[len(lin) // 2]
+    for name, rec, lin, mid in _linearised(data):
         p = rec["parameter"]
         sym = SYMBOLS.get(p, p)
         out.append(f"**Study `{name}`** (profile `{rec['profile_name']}`; "
@@ -174,11 +178,7 @@ def frequencies_md(data: BookData) -> str:
 def omega_positions_md(data: BookData) -> str:
     """Each omega of each study against the natural frequencies at the sweep's middle."""
     rows = []
-    for name, rec in data.params["studies"].items():
-        if name not in data.studies:
-            continue
-        lin = rec["linearisation"]
-        mid = lin[len(lin) // 2]
+    for name, rec, lin, mid in _linearised(data):
         f = mid["frequencies"]
         osc = [x for x, d in zip(f, mid["damped"]) if d > 0]
         for w in mid["omegas"]:
