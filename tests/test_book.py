@@ -273,6 +273,14 @@ def full_book(tmp_path_factory) -> Path:
     for fig, spec in PAPER_FIGURES.items():
         if all((s, float(w)) in analysed for s, w in spec["inputs"]):
             mpimg.imsave(results / "figures" / f"{fig}.png", rng.random((40, 60, 3)))
+    # the claims rule's job (workflow/rules/claims.smk): the sweeps' datasets in config order
+    from cvbvs.paper.claims.studies import write_verdicts
+    from cvbvs.paper.vocabulary import is_example
+
+    write_verdicts([results / "analysed" / name / f"omega{format_number(w)}.nc"
+                    for name, s in studies.items()
+                    if not (s["map"] or s["continuation"] or is_example(name))
+                    for w in s["omegas"]], results / "claims.json")
     src = assemble(results, ROOT / "book", results / "book" / "src")
     build_book(src, results / "book")
     return results
