@@ -1,1 +1,3 @@
-"""The paper's facts (a placeholder: the paper's vocabulary is being gathered here)."""
+"""The paper's facts: :mod:`.vocabulary` (labels, symbols, scales, thresholds), the paper's
+claims and their verdicts (:mod:`.claims`), and the files that transcribe the paper
+(``claims.yaml``, ``paper_tables.md``)."""

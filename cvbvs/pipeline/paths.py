@@ -26,6 +26,8 @@ BOOK_SOURCES_DIR = f"{BOOK_DIR}/src"
 BOOK_BUILD = f"{BOOK_DIR}/_build"
 BOOK_HTML = f"{BOOK_BUILD}/html/index.html"
 BOOK_PARAMETERS = f"{BOOK_DIR}/parameters.json"
+#: the verdict on every claim of the paper (rule claims); the book reads it
+CLAIMS = f"{RESULTS}/claims.json"
 
 
 def format_number(value: float | int) -> str:

@@ -22,7 +22,7 @@ system), no time integration: :func:`book_parameters` takes the studies of a pip
 ``options``
     the options table (allowed values, default, reason);
 ``paper``
-    the paper's swept ranges, grid steps and omegas (from :mod:`cvbvs.claims`).
+    the paper's swept ranges, grid steps and omegas (from :mod:`cvbvs.paper.vocabulary`).
 """
 
 from __future__ import annotations
@@ -34,7 +34,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..claims import PAPER_GRID_STEPS, SWEEP_RANGES, load_claims
+from ..paper.claims import load_claims
+from ..paper.vocabulary import PAPER_GRID_STEPS, SWEEP_RANGES
 from ..pipeline.dataset import dof_names
 from ..model.dimensionless import coefficients, report
 from ..model.system import assemble, linearise
@@ -204,7 +205,7 @@ def paper_omegas() -> dict[str, list[float]]:
         if c["omega"] is not None and c["study"] in SWEEP_RANGES:
             out.setdefault(c["study"], set()).add(float(c["omega"]))
     try:
-        from ..plots.registry import PAPER_FIGURES
+        from ..plots.catalogue import PAPER_FIGURES
     except ImportError:  # matplotlib missing: the claims' omegas only
         PAPER_FIGURES = {}
     for spec in PAPER_FIGURES.values():

@@ -4,7 +4,7 @@ import sys
 from importlib.machinery import EXTENSION_SUFFIXES
 from pathlib import Path
 
-from cvbvs.paper.vocabulary import TABLE_STUDIES
+from cvbvs.paper.vocabulary import TABLE_STUDIES, is_example
 from cvbvs.pipeline import paths
 from cvbvs.pipeline.config import ConfigError, check_config
 from cvbvs.pipeline.studies import batch_job
@@ -117,8 +117,9 @@ def point_of(wildcards):
 MAP_SOURCES = [str(PACKAGE / "analysis" / "regime_map.py")]
 ANALYSIS_SOURCES = sorted(str(p) for p in (PACKAGE / "analysis").glob("*.py")
                           if str(p) not in MAP_SOURCES) + [
-    str(PACKAGE / "data" / "paper_tables.md")
+    str(PACKAGE / "paper" / "paper_tables.md"), str(PACKAGE / "paper" / "vocabulary.py")
 ]
+# TABLE_STUDIES (table number -> the study it is built from) is the paper's fact, imported.
 
 def study_analysed(study):
     return sorted(paths.analysed_file(study, w) for s, w in OMEGA_POINTS if s == study)
@@ -134,7 +135,9 @@ def all_tables():
 
 # --- figures -------------------------------------------------------------------------------
 
-PLOT_SOURCES = sorted(str(p) for p in (PACKAGE / "plots").glob("*.py"))
+PLOT_SOURCES = sorted(str(p) for p in (PACKAGE / "plots").glob("*.py")) + [
+    str(PACKAGE / "paper" / "vocabulary.py")
+]
 _CONFIGURED = {(p.study, p.omega_key) for p in POINTS.values()}
 
 
@@ -175,9 +178,10 @@ def all_maps():
 BOOK_DIR = Path(workflow.basedir) / "book"
 BOOK_SOURCES = sorted(str(p) for p in BOOK_DIR.rglob("*") if p.is_file()
                       and "_build" not in p.parts and "__pycache__" not in p.parts)
-REPORT_SOURCES = sorted(str(p) for p in (PACKAGE / "report").glob("*.py")) + [
-    str(PACKAGE / "claims.py"), str(PACKAGE / "claims.yaml")
-]
+# The paper's facts: the vocabulary, the claims (their words and how they are judged).
+PAPER_SOURCES = sorted(str(p) for p in (PACKAGE / "paper").rglob("*")
+                       if p.suffix in (".py", ".yaml", ".md") and "__pycache__" not in p.parts)
+REPORT_SOURCES = sorted(str(p) for p in (PACKAGE / "report").rglob("*.py")) + PAPER_SOURCES
 BOOK_HTML = paths.BOOK_HTML
 
 
