@@ -20,6 +20,7 @@ from numba import njit
 from scipy.integrate import solve_ivp
 
 from cvbvs.dimensionless import coefficients
+from cvbvs.integrate import kernel_arguments
 from cvbvs.kernels import _linear_derivative, _load_and_cubic
 from cvbvs.model import System, assemble, static_equilibrium
 from cvbvs.profile import load_profile
@@ -171,9 +172,6 @@ def analytic_jacobian(system: System):
     gd[2:] = -system.phi_b
     ge = np.zeros(m)
     ge[1], ge[0] = 1.0, -1.0
-    t = system.tensor
-    tj, ti, tk, tl = (np.asarray(x) + 2 for x in (t.j, t.i, t.k, t.l))
-    cf = np.asarray(system.tensor_coef)
     Minv, K, C = system.Minv, system.K, system.C
     J = np.zeros((N, N))
     J[:m, m:] = np.eye(m)
@@ -185,9 +183,7 @@ def analytic_jacobian(system: System):
         Kt = K.copy()
         Kt[0] += 3 * kt2 * d * d * gd - 3 * ks2 * e * e * ge
         Kt[1] += 3 * ks2 * e * e * ge
-        np.add.at(Kt, (tj, ti), cf * q[tk] * q[tl])
-        np.add.at(Kt, (tj, tk), cf * q[ti] * q[tl])
-        np.add.at(Kt, (tj, tl), cf * q[ti] * q[tk])
+        Kt[2:, 2:] += system.cubic.jacobian(q[2:])
         Ct = C.copy()
         Ct[0] += 3 * ct2 * dd * dd * gd - 3 * cs2 * de * de * ge
         Ct[1] += 3 * cs2 * de * de * ge
@@ -213,10 +209,10 @@ def check_jacobian(system: System, jac, z: np.ndarray) -> float:
 
 
 @njit(cache=False)
-def _rhs_nb(tau, z, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, tj, ti, tk, tl, tc):
+def _rhs_nb(tau, z, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, ce, cp):
     """System.rhs compiled: the kernel's own force routine and linear part (no copy of them)."""
     r = np.empty(m)
-    _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, tj, ti, tk, tl, tc, r)
+    _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r)
     out = np.empty(2 * m)
     _linear_derivative(z, r, m, MiK, MiC, Mi, out)
     return out
@@ -224,14 +220,9 @@ def _rhs_nb(tau, z, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, tj, ti,
 
 def numba_rhs(system: System):
     """A compiled copy of System.rhs (same arithmetic), for the strongest scipy baseline."""
-    t = system.tensor
     args = (system.m, system.omega_tau, np.ascontiguousarray(system.Minv @ system.K),
             np.ascontiguousarray(system.Minv @ system.C), np.ascontiguousarray(system.Minv),
-            np.ascontiguousarray(system.phi_b), np.ascontiguousarray(system.f_static),
-            np.ascontiguousarray(system.f_dyn), np.ascontiguousarray(system.vehicle_cubic),
-            np.ascontiguousarray(t.j, dtype=np.int64), np.ascontiguousarray(t.i, dtype=np.int64),
-            np.ascontiguousarray(t.k, dtype=np.int64), np.ascontiguousarray(t.l, dtype=np.int64),
-            np.ascontiguousarray(system.tensor_coef))
+            *kernel_arguments(system))
 
     def rhs(tau, z):
         return _rhs_nb(tau, z, *args)

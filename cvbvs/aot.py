@@ -23,7 +23,7 @@ from pathlib import Path
 #: Signature of the exported kernel (must match cvbvs.kernels.integrate_steps).
 SIGNATURE = (
     "void(f8[::1], i8, i8, f8, f8, f8, i8, f8[:, :, ::1], f8[::1], f8[::1], f8[::1], f8[::1], "
-    "i8[::1], i8[::1], i8[::1], i8[::1], f8[::1], i8, i8, f8[:, ::1], i8, i8, f8[:, ::1], f8, "
+    "f8[:, ::1], f8[:, ::1], i8, i8, f8[:, ::1], i8, i8, f8[:, ::1], f8, "
     "i8[::1], f8[::1], i8, i8, f8[::1])"
 )
 ENV_VAR = "CVBVS_AOT_DIR"

@@ -171,9 +171,9 @@ class Stepper:
 
 def kernel_arguments(system: System) -> tuple:
     """The system's non-linear and load arrays in the kernel's argument order."""
-    t = system.tensor
+    cubic = system.cubic
     return (
         np.ascontiguousarray(system.phi_b), np.ascontiguousarray(system.f_static),
         np.ascontiguousarray(system.f_dyn), np.ascontiguousarray(system.vehicle_cubic),
-        t.j, t.i, t.k, t.l, np.ascontiguousarray(system.tensor_coef),
+        np.ascontiguousarray(cubic.evaluate), np.ascontiguousarray(cubic.project),
     )

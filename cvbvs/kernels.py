@@ -15,8 +15,12 @@ STATUS_UNBOUNDED = 1
 
 
 @njit(cache=True)
-def _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, tj, ti, tk, tl, tc, out):
-    """out = f_static + f_dyn sin(omega tau) - g(q, q'): every non-linear or forcing term."""
+def _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, out):
+    """out = f_static + f_dyn sin(omega tau) - g(q, q'): every non-linear or forcing term.
+
+    The foundation's cubic is evaluated at q collocation points (``ce``, ``cp``: the (q, n)
+    evaluate and kbN-scaled project matrices of cvbvs.galerkin.CubicCollocation): 4 n q flops.
+    """
     n = m - 2
     yb = 0.0
     vb = 0.0
@@ -34,12 +38,17 @@ def _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, tj, ti, tk, t
         out[r] = f_static[r] + f_dyn[r] * s
     out[0] -= tire - susp
     out[1] -= susp
-    for p in range(tc.shape[0]):
-        out[2 + tj[p]] -= tc[p] * z[2 + ti[p]] * z[2 + tk[p]] * z[2 + tl[p]]
+    for p in range(ce.shape[0]):
+        u = 0.0
+        for i in range(n):
+            u += ce[p, i] * z[2 + i]
+        u3 = u * u * u
+        for j in range(n):
+            out[2 + j] -= cp[p, j] * u3
 
 
 @njit(cache=True)
-def _load_and_cubic_tangent(z, dz, m, phi_b, veh, tj, ti, tk, tl, tc, out):
+def _load_and_cubic_tangent(z, dz, m, phi_b, veh, ce, cp, out):
     """out = (d r / d z) dz: the directional derivative of :func:`_load_and_cubic`."""
     n = m - 2
     yb = 0.0
@@ -61,12 +70,15 @@ def _load_and_cubic_tangent(z, dz, m, phi_b, veh, tj, ti, tk, tl, tc, out):
         out[r] = 0.0
     out[0] = susp - tire
     out[1] = -susp
-    for p in range(tc.shape[0]):
-        a = z[2 + ti[p]]
-        b = z[2 + tk[p]]
-        c = z[2 + tl[p]]
-        out[2 + tj[p]] -= tc[p] * (dz[2 + ti[p]] * b * c + a * dz[2 + tk[p]] * c
-                                   + a * b * dz[2 + tl[p]])
+    for p in range(ce.shape[0]):  # d(u^3) = 3 u^2 du at each collocation point
+        u = 0.0
+        du = 0.0
+        for i in range(n):
+            u += ce[p, i] * z[2 + i]
+            du += ce[p, i] * dz[2 + i]
+        g = 3.0 * u * u * du
+        for j in range(n):
+            out[2 + j] -= cp[p, j] * g
 
 
 @njit(cache=True)
@@ -125,7 +137,7 @@ def _matvec(Mat, x, out):
 
 @njit(cache=True)
 def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_static, f_dyn,
-                    veh, tj, ti, tk, tl, tc, poincare_start, steps_per_period, poincare,
+                    veh, ce, cp, poincare_start, steps_per_period, poincare,
                     dense_start, dense_stride, dense, bound, info, tangent, renorm_start,
                     renorm_stride, log_growth):
     """Advance ``z`` in place from global step ``step0`` to ``step1``.
@@ -134,7 +146,8 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
     (m x m), exp(hA), exp(hA/2) (2m x 2m), and Q, F1, F2, F3 (2m x m) of ETDRK4.  The state at
     step s is written to ``poincare[k]`` when s = poincare_start + k * steps_per_period and to
     ``dense[k]`` when s = dense_start + k * dense_stride (for k inside the arrays).  On return
-    ``info`` holds (status, last step reached).
+    ``info`` holds (status, last step reached).  ``ce``, ``cp`` are the (q, n) matrices of the
+    foundation's cubic (:class:`cvbvs.galerkin.CubicCollocation`, kbN folded into ``cp``).
 
     If ``tangent`` is not empty it is a perturbation that is advanced from step
     ``renorm_start`` on by the exact derivative of the same discrete map (the variational
@@ -206,63 +219,55 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
         advance_tangent = with_tangent and s >= renorm_start
         if method == 0:  # ETDRK4 (Cox & Matthews 2002); w = exp(hA/2) z is shared by a, b
             _matvec(E2, z, w)
-            _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, tj, ti, tk, tl,
-                            tc, r0)
+            _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r0)
             _stage(w, Q, r0, a)  # a = E2 z + Q r(z)
-            _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, tj, ti,
-                            tk, tl, tc, r1)
+            _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r1)
             _stage(w, Q, r1, b)  # b = E2 z + Q r(a)
-            _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, tj, ti,
-                            tk, tl, tc, r2)
+            _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r2)
             _stage_c(E2, a, Q, r2, r0, c)  # c = E2 a + Q (2 r(b) - r(z))
-            _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, tj, ti, tk,
-                            tl, tc, r3)
+            _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r3)
             _etd_update(E, z, F1, F2, F3, r0, r1, r2, r3, znew)
             if advance_tangent:  # the same stages, differentiated
                 _matvec(E2, tangent, dw)
-                _load_and_cubic_tangent(z, tangent, m, phi_b, veh, tj, ti, tk, tl, tc, d0)
+                _load_and_cubic_tangent(z, tangent, m, phi_b, veh, ce, cp, d0)
                 _stage(dw, Q, d0, da)
-                _load_and_cubic_tangent(a, da, m, phi_b, veh, tj, ti, tk, tl, tc, d1)
+                _load_and_cubic_tangent(a, da, m, phi_b, veh, ce, cp, d1)
                 _stage(dw, Q, d1, db)
-                _load_and_cubic_tangent(b, db, m, phi_b, veh, tj, ti, tk, tl, tc, d2)
+                _load_and_cubic_tangent(b, db, m, phi_b, veh, ce, cp, d2)
                 _stage_c(E2, da, Q, d2, d0, dc)
-                _load_and_cubic_tangent(c, dc, m, phi_b, veh, tj, ti, tk, tl, tc, d3)
+                _load_and_cubic_tangent(c, dc, m, phi_b, veh, ce, cp, d3)
                 _etd_update(E, tangent, F1, F2, F3, d0, d1, d2, d3, dnew)
                 tangent[:] = dnew
             z[:] = znew
         else:  # classical RK4; stages a, b, c hold the intermediate states
-            _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, tj, ti, tk, tl,
-                            tc, r0)
+            _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r0)
             _linear_derivative(z, r0, m, MiK, MiC, Mi, k1)
             for i in range(N):
                 a[i] = z[i] + 0.5 * h * k1[i]
-            _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, tj, ti,
-                            tk, tl, tc, r1)
+            _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r1)
             _linear_derivative(a, r1, m, MiK, MiC, Mi, k2)
             for i in range(N):
                 b[i] = z[i] + 0.5 * h * k2[i]
-            _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, tj, ti,
-                            tk, tl, tc, r2)
+            _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r2)
             _linear_derivative(b, r2, m, MiK, MiC, Mi, k3)
             for i in range(N):
                 c[i] = z[i] + h * k3[i]
-            _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, tj, ti, tk,
-                            tl, tc, r3)
+            _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r3)
             _linear_derivative(c, r3, m, MiK, MiC, Mi, k4)
             if advance_tangent:  # RK4 applied to the variational equation, same stages
-                _load_and_cubic_tangent(z, tangent, m, phi_b, veh, tj, ti, tk, tl, tc, d0)
+                _load_and_cubic_tangent(z, tangent, m, phi_b, veh, ce, cp, d0)
                 _linear_derivative(tangent, d0, m, MiK, MiC, Mi, t1)
                 for i in range(N):
                     da[i] = tangent[i] + 0.5 * h * t1[i]
-                _load_and_cubic_tangent(a, da, m, phi_b, veh, tj, ti, tk, tl, tc, d1)
+                _load_and_cubic_tangent(a, da, m, phi_b, veh, ce, cp, d1)
                 _linear_derivative(da, d1, m, MiK, MiC, Mi, t2)
                 for i in range(N):
                     db[i] = tangent[i] + 0.5 * h * t2[i]
-                _load_and_cubic_tangent(b, db, m, phi_b, veh, tj, ti, tk, tl, tc, d2)
+                _load_and_cubic_tangent(b, db, m, phi_b, veh, ce, cp, d2)
                 _linear_derivative(db, d2, m, MiK, MiC, Mi, t3)
                 for i in range(N):
                     dc[i] = tangent[i] + h * t3[i]
-                _load_and_cubic_tangent(c, dc, m, phi_b, veh, tj, ti, tk, tl, tc, d3)
+                _load_and_cubic_tangent(c, dc, m, phi_b, veh, ce, cp, d3)
                 _linear_derivative(dc, d3, m, MiK, MiC, Mi, t4)
                 for i in range(N):
                     tangent[i] += h / 6.0 * (t1[i] + 2.0 * t2[i] + 2.0 * t3[i] + t4[i])

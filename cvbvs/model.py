@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .dimensionless import Coefficients
-from .galerkin import CubicTensor, cubic_tensor, mode_shapes
+from .galerkin import CubicCollocation, cubic_collocation, mode_shapes
 
 
 @dataclass(frozen=True)
@@ -42,8 +42,7 @@ class System:
     f_dyn: np.ndarray  #: (m,) amplitude of the harmonic force
     omega_tau: float  #: forcing frequency in tau units
     vehicle_cubic: np.ndarray  #: (kt2, ct2, ks2, cs2)
-    tensor: CubicTensor  #: cubic projection, kbN folded into ``tensor_coef``
-    tensor_coef: np.ndarray
+    cubic: CubicCollocation  #: the foundation's cubic projection, kbN folded in
 
     @property
     def n_modes(self) -> int:
@@ -70,8 +69,7 @@ class System:
         out = np.zeros(self.m)
         out[0] = tire - susp
         out[1] = susp
-        t = self.tensor
-        np.add.at(out, 2 + t.j, self.tensor_coef * q[2 + t.i] * q[2 + t.k] * q[2 + t.l])
+        out[2:] += self.cubic.apply(q[2:])
         return out
 
     def rhs(self, tau: float, z: np.ndarray) -> np.ndarray:
@@ -140,12 +138,11 @@ def assemble(coeffs: Coefficients, omega_tau: float | None = None) -> System:
     f_dyn = np.zeros(m)
     f_dyn[beam] = c.fp * phi_x0
 
-    tensor = cubic_tensor(n, c.cubic_projection)
     system = System(
         coeffs=c, M=M, C=C, K=K, Minv=np.linalg.inv(M), phi_b=phi_b, phi_x0=phi_x0,
         f_static=f_static, f_dyn=f_dyn, omega_tau=np.nan,
         vehicle_cubic=np.array([c.kt2, c.ct2, c.ks2, c.cs2]),
-        tensor=tensor, tensor_coef=c.kbN * tensor.coef,
+        cubic=cubic_collocation(n, c.cubic_projection).scaled(c.kbN),
     )
     if omega_tau is None:
         omega_tau = resolve_omega(system)
@@ -234,12 +231,7 @@ def tangent_stiffness(system: System, q: np.ndarray) -> np.ndarray:
     row_susp = 3 * ks2 * e**2 * grad_e
     J[0] += row_tire - row_susp
     J[1] += row_susp
-    t = system.tensor
-    y = q[2:]
-    for j, i, k, l, cf in zip(t.j, t.i, t.k, t.l, system.tensor_coef):
-        J[2 + j, 2 + i] += cf * y[k] * y[l]
-        J[2 + j, 2 + k] += cf * y[i] * y[l]
-        J[2 + j, 2 + l] += cf * y[i] * y[k]
+    J[2:, 2:] += system.cubic.jacobian(q[2:])
     return J
 
 

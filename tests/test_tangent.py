@@ -11,6 +11,7 @@
 import numpy as np
 import pytest
 
+from cvbvs.analysis.lyapunov import from_log_growth
 from cvbvs.dimensionless import coefficients
 from cvbvs.integrate import Stepper, integrate_steps, kernel_arguments
 from cvbvs.model import assemble, linearise, static_equilibrium
@@ -65,13 +66,17 @@ def test_exponent_of_a_linear_regime_is_the_slowest_decay_rate():
 
 def test_exponent_is_positive_in_a_chaotic_window_and_agrees_between_methods():
     # diagnostic profile, kbN = 3e11, fp = 5.7e-2: found chaotic in an exploratory sweep
-    kw = dict(kbN=3e11, fp=0.057, lyapunov=True, transient_periods=300, sampled_periods=300)
+    kw = dict(kbN=3e11, fp=0.057, lyapunov=True, transient_periods=300, sampled_periods=600)
     etd = simulate("diagnostic", steps_per_period=512, **kw)
     rk4 = simulate("diagnostic", method="rk4", steps_per_period=1024, **kw)
-    assert etd.lyapunov_per_period > 0.2
-    # different integrators follow different chaotic trajectories; the exponent is a
-    # property of the attractor and must agree to within its sampling error
-    assert etd.lyapunov_per_period == pytest.approx(rk4.lyapunov_per_period, rel=0.25)
+    # different integrators (or a rounding-level change of the force) follow different
+    # chaotic trajectories; the exponent is a property of the attractor and must agree to
+    # within its sampling error, here the batch-means standard error (~0.08 per period over
+    # 600 periods, measured: a fixed relative tolerance passed or failed with the rounding)
+    a, b = (from_log_growth(r.log_growth, 1.0, period=1.0) for r in (etd, rk4))
+    for est in (a, b):
+        assert est.per_period > 3 * est.stderr
+    assert abs(a.per_period - b.per_period) < 3 * np.hypot(a.stderr, b.stderr)
 
 
 def test_renormalisation_does_not_change_the_accumulated_growth():

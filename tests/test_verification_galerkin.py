@@ -1,8 +1,9 @@
-"""Modal integrals of the sine basis and the cubic tensor against numerical quadrature.
+"""Modal integrals of the sine basis and the cubic projection against numerical quadrature.
 
 phi_r(x) = sin(r pi x) (Zhou et al. 2016, Eq. 6).  Expected values come from
 scipy.integrate.quad or from Gauss-Legendre quadrature (reference_model), never from the
-closed forms cvbvs uses.
+closed forms cvbvs uses.  The model's cubic (uniform quadrature on 2n points,
+cvbvs.galerkin.cubic_collocation) is checked against quad and against the closed-form tensor.
 """
 
 import itertools
@@ -15,7 +16,8 @@ from scipy.integrate import quad as _quad
 
 import reference_model as rm
 from cvbvs.dimensionless import coefficients
-from cvbvs.galerkin import cubic_tensor, mode_shapes, quartic_integral
+from cvbvs.galerkin import (CubicCollocation, cubic_collocation, cubic_tensor, mode_shapes,
+                            quadrature_intervals, quartic_integral)
 from cvbvs.model import assemble
 from verify_helpers import profile
 
@@ -140,3 +142,84 @@ def test_eq7_printed_projection_is_the_printed_formula():
     y = np.array([0.3, -1.2, 0.7, 2.0])
     np.testing.assert_allclose(cubic_tensor(n, "eq7_printed").apply(y), (mass @ y) ** 3,
                                rtol=1e-14)
+    np.testing.assert_allclose(cubic_collocation(n, "eq7_printed").apply(y), (mass @ y) ** 3,
+                               rtol=1e-14)
+
+
+# --- the model's cubic: exact quadrature on 2n points ----------------------------------------
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 5, 8, 13])
+def test_collocation_cubic_against_quad_on_random_states(n):
+    # P_j(y) by scipy quad, one j at a time; the uniform rule must agree to rounding
+    rng = np.random.default_rng(100 + n)
+    cubic = cubic_collocation(n)
+    assert cubic.n_points == 2 * n
+    for _ in range(3):
+        y = rng.normal(size=n) * rng.uniform(0.1, 10.0, size=n)
+
+        def u(x):
+            return sum(y[r - 1] * s(r, x) for r in range(1, n + 1))
+
+        want = np.array([quad(lambda x: u(x) ** 3 * s(j, x), 0, 1, limit=800,
+                              epsabs=1e-15 * np.abs(y).sum() ** 3, epsrel=1e-14)[0]
+                         for j in range(1, n + 1)])
+        scale = np.abs(want).max()
+        err = np.abs(cubic.apply(y) - want).max() / scale
+        assert err < 2e-14, err
+
+
+@pytest.mark.parametrize("n", [1, 2, 4, 7, 12, 20])
+def test_collocation_cubic_equals_the_dense_tensor(n):
+    rng = np.random.default_rng(n)
+    cubic, tensor = cubic_collocation(n), cubic_tensor(n)
+    for _ in range(5):
+        y = rng.normal(size=n)
+        want = tensor.apply(y)
+        assert np.abs(cubic.apply(y) - want).max() <= 1e-14 * np.abs(want).max()
+        # the tangent (variational) form: dP/dy dy = sum T (dy y y + y dy y + y y dy)
+        dy = rng.normal(size=n)
+        want_t = 3 * np.einsum("jikl,i,k,l->j", tensor.dense(), dy, y, y) if n <= 12 else None
+        if want_t is not None:
+            got_t = cubic.jacobian(y) @ dy
+            assert np.abs(got_t - want_t).max() <= 1e-14 * np.abs(want_t).max()
+
+
+def test_one_interval_fewer_is_not_exact():
+    # the minimality argument of cubic_collocation's docstring: with Q = 2n intervals the
+    # frequency 4n aliases; y = e_n, j = n gives int sin^4(n pi x) = 3/8 but the rule 1/2
+    for n in (1, 3, 6):
+        Q = quadrature_intervals(n) - 1
+        phi = mode_shapes(np.arange(1, Q) / Q, n)
+        short = CubicCollocation(phi, phi / Q)
+        y = np.zeros(n)
+        y[-1] = 1.0
+        assert short.apply(y)[-1] == pytest.approx(0.5, abs=1e-14)
+        assert cubic_collocation(n).apply(y)[-1] == pytest.approx(3 / 8, abs=1e-14)
+
+
+def test_collocation_kernel_force_matches_numpy():
+    # the compiled force routine and its tangent against the numpy reference (same matrices)
+    from cvbvs.integrate import kernel_arguments
+    from cvbvs.kernels import _load_and_cubic, _load_and_cubic_tangent
+
+    p = profile("literal")
+    system = assemble(coefficients(p, omega=1.95, n_modes=9))
+    phi_b, f_static, f_dyn, veh, ce, cp = kernel_arguments(system)
+    rng = np.random.default_rng(3)
+    m = system.m
+    z = rng.normal(size=2 * m) * 1e-5
+    dz = rng.normal(size=2 * m)
+    out = np.empty(m)
+    _load_and_cubic(z, 0.3, m, system.omega_tau, phi_b, f_static, f_dyn, veh, ce, cp, out)
+    want = (system.f_static + system.f_dyn * np.sin(system.omega_tau * 0.3)
+            - system.internal_cubic(z[:m], z[m:]))
+    np.testing.assert_allclose(out, want, rtol=1e-13, atol=1e-13 * np.abs(want).max())
+    _load_and_cubic_tangent(z, dz, m, phi_b, veh, ce, cp, out)
+
+    def central(eps):  # of a cubic g: g'(z) dz + eps^2 g'''/6, so one Richardson step is exact
+        return -(system.internal_cubic(z[:m] + eps * dz[:m], z[m:] + eps * dz[m:])
+                 - system.internal_cubic(z[:m] - eps * dz[:m], z[m:] - eps * dz[m:])) / (2 * eps)
+
+    fd = (4 * central(5e-7) - central(1e-6)) / 3
+    np.testing.assert_allclose(out, fd, rtol=1e-8, atol=1e-8 * np.abs(fd).max())
