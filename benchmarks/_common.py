@@ -9,9 +9,11 @@ and the minimum (and median) is reported, because the machine is shared and nois
 
 from __future__ import annotations
 
+import functools
 import os
 import statistics
 import subprocess
+import sys
 import time
 import warnings
 
@@ -272,3 +274,75 @@ def fmt_sci(x: float, digits: int = 1) -> str:
     if x is None or not np.isfinite(x):
         return "  --   " if x is None or np.isnan(x) else "  inf  "
     return f"{x:.{digits}e}"
+
+
+# --- the cubic tensor path of the code before the quadrature (for comparisons) -------------
+
+#: The last commit whose kernel evaluated the foundation's cubic with the sparse modal tensor
+#: (cvbvs.galerkin.cubic_tensor) instead of the exact quadrature.
+TENSOR_REVISION = "0fc245d"
+
+
+def tensor_kernel(revision: str = TENSOR_REVISION):
+    """integrate_steps of ``revision``'s cvbvs/kernels.py (read with ``git show``), JIT-compiled.
+
+    The source is written to a per-revision temporary directory so that numba's cache works
+    across runs.  Raises RuntimeError when the git history is not available.
+    """
+    import importlib.util
+    import tempfile
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    done = subprocess.run(["git", "-C", str(root), "show", f"{revision}:cvbvs/kernels.py"],
+                          capture_output=True, text=True, timeout=30)
+    if done.returncode != 0:
+        raise RuntimeError(f"git show {revision}:cvbvs/kernels.py failed: {done.stderr.strip()}")
+    where = Path(tempfile.gettempdir()) / f"cvbvs-tensor-kernel-{revision}"
+    where.mkdir(exist_ok=True)
+    path = where / "tensor_kernels.py"
+    if not path.is_file() or path.read_text() != done.stdout:
+        path.write_text(done.stdout)
+    name = f"tensor_kernels_{revision}"
+    if name not in sys.modules:  # numba's cache needs the module importable by name
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name].integrate_steps
+
+
+@functools.lru_cache(maxsize=None)
+def _cached_tensor(n_modes: int, projection: str):
+    from cvbvs.galerkin import cubic_tensor
+
+    return cubic_tensor(n_modes, projection)
+
+
+def tensor_arguments(system: System) -> tuple:
+    """The old kernel's non-linear arguments: the sparse tensor with kbN folded in."""
+    c = system.coeffs
+    t = _cached_tensor(c.n_modes, c.cubic_projection)
+    return (np.ascontiguousarray(system.phi_b), np.ascontiguousarray(system.f_static),
+            np.ascontiguousarray(system.f_dyn), np.ascontiguousarray(system.vehicle_cubic),
+            t.j, t.i, t.k, t.l, np.ascontiguousarray(c.kbN * t.coef))
+
+
+class tensor_path:
+    """Context manager: cvbvs.simulate.run integrates with the old tensor kernel inside it.
+
+    Everything else of a run (set-up, matrices, initial state, records) is the current code;
+    only the kernel and its cubic arguments are swapped, in ``run``'s own namespace.
+    """
+
+    def __enter__(self):
+        kernel = tensor_kernel()
+        self._names = run.__globals__
+        self._saved = {k: self._names[k] for k in ("integrate_steps", "kernel_arguments")}
+        self._names["integrate_steps"] = kernel
+        self._names["kernel_arguments"] = tensor_arguments
+        return self
+
+    def __exit__(self, *exc):
+        self._names.update(self._saved)
+        return False

@@ -9,7 +9,8 @@ cost against the number of modes.
     matrix-vector products is read from the kernel source (cvbvs.kernels.integrate_steps, the
     plain step without the optional tangent propagation), each product a x b costing 2ab + 2a
     flops as written (``acc += M[a, b] x[b]``, then ``out[a] += scale * acc``), the force
-    routine 4n + 2m + 22 + 4 nnz flops plus one sin (nnz = entries of the sparse cubic tensor).
+    routine 4n + 2m + 22 + q (4n + 2) flops plus one sin (q = 2n collocation points of the
+    foundation's cubic, cvbvs.galerkin.cubic_collocation; the old sparse tensor cost 4 nnz).
     The machine's reference rates for such work are measured in the same rounds (interleaved
     with the kernel runs, so that the shared machine's load hits both alike) with numba loops
     written here: (R1) the ETDRK4 data flow with the same matrix shapes but a trivial force
@@ -38,17 +39,25 @@ cost against the number of modes.
     numba-compiled copy of the vector field (the strongest scipy baseline).
     speedup = scipy time / cvbvs time.
 
-(c) Cost against the number of modes n = 1..16 (literal profile, default spp): microseconds
-    per step (all n interleaved, minimum of 7 rounds) and per forcing period, flops per step,
-    cubic tensor nnz; as sanity checks the change of the Poincare samples when the step is
-    halved, and the oscillation range of y1 (how far the modal truncation is from converged).
+(c) Cost against the number of modes n = 1..64 (literal profile, default spp; n on a grid
+    1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64): microseconds per step (all configurations
+    interleaved, minimum of 7 rounds) and per forcing period, flops per step, and the set-up
+    (the cubic's matrices alone, and assemble + Stepper.build), for the exact quadrature (the
+    code) and the old sparse modal tensor (kernel of benchmarks/_common.TENSOR_REVISION, read
+    from git; its set-up visits n^4 index tuples in Python, so it is measured only up to
+    n = 32, about 10 s there and 16 times that at 64).  As sanity checks: the change of the
+    Poincare samples when the step is halved, and the oscillation range of y1.
 
     python benchmarks/core.py            # full (~4-5 min on the shared 2-core machine)
     python benchmarks/core.py --quick    # smoke run (< 1 min)
+    python benchmarks/core.py --only c   # one part
 
-Last line: ``RESULT us_per_step=<x> speedup_vs_scipy=<y>`` with x the etdrk4 microseconds per
-step at n = 2 (minimum over repeats) and y the smallest speedup over the two profiles and the
-two vector fields (System.rhs, numba copy), i.e. against the strongest scipy baseline found.
+Last line: ``RESULT us_per_step=<x> speedup_vs_scipy=<y> ...`` with x the etdrk4 microseconds
+per step at n = 2 (minimum over repeats) and y the smallest speedup over the two profiles and
+the two vector fields (System.rhs, numba copy), i.e. against the strongest scipy baseline
+found; part (c) adds us_per_step_n64, setup_s_n64 (quadrature) and, at the largest n the
+tensor was run, the ratios tensor / quadrature of the step time and of the set-up, and the
+same step ratio at n = 2 (the paper's studies).
 """
 
 from __future__ import annotations
@@ -69,7 +78,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from _common import (  # noqa: E402
     Timeout, analytic_jacobian, build_system, check_jacobian, kernel_chunk, kernel_info,
-    numba_rhs, rel_error, samples, scipy_samples, static_state, time_interleaved,
+    numba_rhs, rel_error, samples, scipy_samples, static_state, tensor_path,
 )
 from cvbvs.simulate import DEFAULT_STEPS_PER_PERIOD, RunSettings, run  # noqa: E402
 
@@ -122,16 +131,26 @@ def kernel_structure() -> dict:
         return fallback
 
 
-def force_flops(n: int, m: int, nnz: int) -> int:
+def cubic_flops(n: int, q: int | None = None, nnz: int | None = None) -> int:
+    """The foundation cubic's flops in one force call: quadrature on q points (2n madds to
+    evaluate, 2 to cube, 2n to project back per point), or the old tensor (3 mul + 1 sub per
+    entry) when ``nnz`` is given."""
+    if nnz is not None:
+        return 4 * nnz
+    q = 2 * n if q is None else q
+    return q * (4 * n + 2)
+
+
+def force_flops(n: int, m: int, cubic: int) -> int:
     # yb, vb: 2 madds per mode; d, dd, e, de: 4; tire, susp: 7 each; omega*tau: 1;
-    # loads f_static + f_dyn s: 2m; out[0], out[1] updates: 3; tensor: 3 mul + 1 sub per entry
-    return 4 * n + 4 + 14 + 1 + 2 * m + 3 + 4 * nnz
+    # loads f_static + f_dyn s: 2m; out[0], out[1] updates: 3; the cubic (cubic_flops)
+    return 4 * n + 4 + 14 + 1 + 2 * m + 3 + cubic
 
 
-def step_flops(method: str, n: int, nnz: int, struct: dict) -> dict:
+def step_flops(method: str, n: int, cubic: int, struct: dict) -> dict:
     m = n + 2
     N = 2 * m
-    F = force_flops(n, m, nnz)
+    F = force_flops(n, m, cubic)
     if method == "etdrk4":
         s = struct["etdrk4"]
         madds = s["nn"] * N * N + s["nm"] * N * m
@@ -255,7 +274,8 @@ def part_a(quick: bool) -> dict:
     print("\n=== (a) cost of one step at n = 2 (literal profile, omega = 1.95) ===")
     system = build_system("literal")
     n = system.n_modes
-    nnz = system.tensor.nnz
+    q = system.cubic.n_points
+    cubic = cubic_flops(n, q)
     spp = DEFAULT_STEPS_PER_PERIOD
     steps = 10**5 if quick else 5 * 10**5
     reps = 3 if quick else 9
@@ -276,8 +296,8 @@ def part_a(quick: bool) -> dict:
     rates_med = {k: statistics.median(v) for k, v in rt.items()}
 
     struct = kernel_structure()
-    fe = step_flops("etdrk4", n, nnz, struct)
-    fr = step_flops("rk4", n, nnz, struct)
+    fe = step_flops("etdrk4", n, cubic, struct)
+    fr = step_flops("rk4", n, cubic, struct)
     m = n + 2
     print(f"kernel time, {reps} rounds of ~{steps:.0e} steps, interleaved with the reference "
           f"loops (min / median):")
@@ -286,8 +306,8 @@ def part_a(quick: bool) -> dict:
           f"(rk4/etdrk4 per step = {r_min / e_min:.2f})")
     se, sr = struct["etdrk4"], struct["rk4"]
     print(f"flop count per step ({struct['source']}); n = {n}, m = {m}, 2m = {2 * m}, "
-          f"cubic tensor nnz = {nnz}:")
-    print(f"  force routine: 4n + 2m + 22 + 4 nnz = {force_flops(n, m, nnz)} flops + 1 sin")
+          f"cubic on q = {q} collocation points:")
+    print(f"  force routine: 4n + 2m + 22 + q (4n + 2) = {force_flops(n, m, cubic)} flops + 1 sin")
     print(f"  etdrk4: {se['force']} force evaluations = {fe['force']}; {se['nn']} products "
           f"(2m x 2m) + {se['nm']} products (2m x m) = {fe['madds']} multiply-adds, "
           f"{fe['matvec']} flops with the scale/accumulate; vector ops {fe['other']}; "
@@ -589,22 +609,80 @@ def part_b_profile(name: str, quick: bool) -> dict:
 # =========================================================================================
 
 
-def part_c(quick: bool, struct: dict) -> None:
+#: n of part (c), and the largest n at which the old tensor path is run
+N_GRID = (1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64)
+TENSOR_MAX_N = 32
+
+
+def _tensor_chunk(system, spp: int, steps: int):
+    """kernel_chunk with the old tensor kernel (swapped in for each call)."""
+    with tensor_path():
+        chunk = kernel_chunk(system, spp, "etdrk4", steps)
+
+    def timed():
+        with tensor_path():
+            return chunk()
+    return timed
+
+
+def _seconds(f, repeats: int) -> float:
+    best = float("inf")
+    for _ in range(repeats):
+        t = time.perf_counter()
+        f()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def part_c(quick: bool, struct: dict) -> dict:
+    from cvbvs.galerkin import cubic_collocation, cubic_tensor
+    from cvbvs.integrate import Stepper
+
     spp = DEFAULT_STEPS_PER_PERIOD
-    ns = (1, 2, 4, 8) if quick else tuple(range(1, 17))
-    print(f"\n=== (c) cost against n (literal profile, omega = 1.95, etdrk4, spp = {spp}) ===")
-    systems = [build_system("literal", n_modes=n) for n in ns]
-    # all n interleaved, round after round, so that load spikes of the machine hit all alike
-    times = time_interleaved([(s, spp, "etdrk4") for s in systems],
-                             steps=5 * 10**4 if quick else 10**5, repeats=3 if quick else 7)
+    ns = (1, 2, 4, 8, 16) if quick else N_GRID
+    tensor_max = 8 if quick else TENSOR_MAX_N
+    repeats = 3 if quick else 7
+    print(f"\n=== (c) cost against n (literal profile, omega = 1.95, etdrk4, spp = {spp}); "
+          f"quadrature (the code) and the old tensor (n <= {tensor_max}) ===")
+    systems = {n: build_system("literal", n_modes=n) for n in ns}
+    # about the same kernel time per chunk at every n (the linear part is ~12 (2m)^2 flops)
+    steps = {n: max(500, int((2 * 10**4 if quick else 10**5) / (1 + (n / 4) ** 2)))
+             for n in ns}
+    chunks = {("quadrature", n): kernel_chunk(systems[n], spp, "etdrk4", steps[n]) for n in ns}
+    chunks.update({("tensor", n): _tensor_chunk(systems[n], spp, steps[n])
+                   for n in ns if n <= tensor_max})
+    times = {k: [] for k in chunks}
+    for _ in range(repeats):  # interleaved rounds: a slow spell of the machine hits all alike
+        for k, chunk in chunks.items():
+            times[k].append(chunk())
+    us = {k: min(v) for k, v in times.items()}
+    setup = {}
+    for n in ns:
+        c = systems[n].coeffs
+        setup[("quadrature", n)] = _seconds(lambda: cubic_collocation(n), repeats)
+        setup[("system", n)] = _seconds(
+            lambda: Stepper.build(build_system("literal", n_modes=n), 1e-3, "etdrk4"),
+            1 if n > 16 else 3)
+        if n <= tensor_max:
+            setup[("tensor", n)] = _seconds(lambda: cubic_tensor(n, c.cubic_projection),
+                                            1 if n > 8 else 3)
+    print("us/step: kernel microseconds per step, min of the rounds; setup: building the "
+          "cubic's arrays (tensor: cvbvs.galerkin.cubic_tensor), system: assemble + "
+          "Stepper.build (quadrature)")
     print("halving change = max over the Poincare samples of 20 periods from rest of the change "
-          "of q on halving the step,\nrelative to the largest displacement range (modes that "
-          "the load and the vehicle do not excite have ranges ~1e-16); y1 range = oscillation "
-          "range of the unsprung mass over the last 5 periods")
-    print(f"{'n':>3} {'nnz':>5} {'us/step':>8} {'median':>8} {'us/period':>10} {'flops/step':>10} "
-          f"{'GFLOP/s':>8} {'halving change':>14} {'y1 range':>9}")
-    for n, system, (t_min, t_med) in zip(ns, systems, times):
-        fl = step_flops("etdrk4", n, system.tensor.nnz, struct)["total"]
+          "of q on halving the step, relative to the largest displacement range; y1 range = "
+          "oscillation range of the unsprung mass over the last 5 periods")
+    print(f"{'n':>3} {'q':>4} {'nnz':>6} {'us/step':>8} {'tensor':>8} {'ratio':>6} "
+          f"{'us/period':>10} {'flops/step':>10} {'tensor':>10} {'setup ms':>9} {'tensor':>9} "
+          f"{'system ms':>9} {'halving':>8} {'y1 range':>9}")
+    out = {}
+    for n in ns:
+        system = systems[n]
+        q = system.cubic.n_points
+        fl = step_flops("etdrk4", n, cubic_flops(n, q), struct)["total"]
+        has_t = n <= tensor_max
+        nnz = cubic_tensor(n).nnz if has_t else None
+        fl_t = step_flops("etdrk4", n, cubic_flops(n, nnz=nnz), struct)["total"] if has_t else 0
         P = 5 if quick else 20
         a = run(system, RunSettings(transient_periods=0, sampled_periods=P,
                                     steps_per_period=spp, dense_per_period=16))
@@ -614,21 +692,40 @@ def part_c(quick: bool, struct: dict) -> None:
         sc = np.ptp(b.dense[:, :m], axis=0).max()
         ch = float(np.abs(a.poincare[:, :m] - b.poincare[:, :m]).max() / sc)
         y1 = float(np.ptp(b.dense[-5 * 16:, 0]))
-        print(f"{n:3d} {system.tensor.nnz:5d} {t_min:8.3f} {t_med:8.3f} {t_min * spp:10.1f} "
-              f"{fl:10d} {fl / t_min / 1e3:8.2f} {ch:14.1e} {y1:9.2e}", flush=True)
+        t_new = us[("quadrature", n)]
+        t_old = us.get(("tensor", n), float("nan"))
+        s_new, s_old = setup[("quadrature", n)], setup.get(("tensor", n), float("nan"))
+        print(f"{n:3d} {q:4d} {nnz if has_t else '-':>6} {t_new:8.3f} {t_old:8.3f} "
+              f"{t_old / t_new:6.2f} {t_new * spp:10.1f} {fl:10d} {fl_t if has_t else '-':>10} "
+              f"{s_new * 1e3:9.3f} {s_old * 1e3:9.1f} {setup[('system', n)] * 1e3:9.1f} "
+              f"{ch:8.1e} {y1:9.2e}", flush=True)
+    top_t = max(n for n in ns if n <= tensor_max)
+    out.update(us_n_max=us[("quadrature", ns[-1])], setup_n_max=setup[("system", ns[-1])],
+               n_max=ns[-1], tensor_n=top_t,
+               step_ratio=us[("tensor", top_t)] / us[("quadrature", top_t)],
+               setup_ratio=setup[("tensor", top_t)] / setup[("quadrature", top_t)],
+               step_ratio_n2=us[("tensor", 2)] / us[("quadrature", 2)])
+    print(f"tensor / quadrature at n = {top_t}: step {out['step_ratio']:.2f}x, cubic set-up "
+          f"{out['setup_ratio']:.0f}x; at n = 2: step {out['step_ratio_n2']:.2f}x")
+    return out
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="smoke run (< 1 min)")
+    ap.add_argument("--only", choices=("a", "b", "c"), help="run one part")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     print(f"cvbvs core benchmark{' (--quick)' if args.quick else ''}; {kernel_info()}")
+    if args.only == "c":
+        c = part_c(args.quick, kernel_structure())
+        print(f"RESULT {_part_c_result(c)}")
+        return 0
     a = part_a(args.quick)
     print("\n=== (b) one bifurcation value: cvbvs against scipy.integrate at the same accuracy "
           "===")
     b = [part_b_profile(name, args.quick) for name in ("literal", "diagnostic")]
-    part_c(args.quick, a["struct"])
+    c = part_c(args.quick, a["struct"])
 
     print("\n=== summary ===")
     print(f"etdrk4 step at n = 2: {a['us_step']:.3f} us (median {a['us_step_med']:.3f}); "
@@ -641,8 +738,17 @@ def main(argv=None) -> int:
     honest = min(min(r["speedup"], r["speedup_nb"]) for r in b)
     print("speedup_vs_scipy below = the smallest of these (profile and vector field)")
     print(f"total benchmark time {time.perf_counter() - t0:.0f} s")
-    print(f"RESULT us_per_step={a['us_step']:.3g} speedup_vs_scipy={honest:.3g}")
+    print(f"RESULT us_per_step={a['us_step']:.3g} speedup_vs_scipy={honest:.3g} "
+          f"{_part_c_result(c)}")
     return 0
+
+
+def _part_c_result(c: dict) -> str:
+    return (f"us_per_step_n{c['n_max']}={c['us_n_max']:.3g} "
+            f"setup_s_n{c['n_max']}={c['setup_n_max']:.3g} "
+            f"tensor_over_quadrature_step_n{c['tensor_n']}={c['step_ratio']:.3g} "
+            f"tensor_over_quadrature_setup_n{c['tensor_n']}={c['setup_ratio']:.3g} "
+            f"tensor_over_quadrature_step_n2={c['step_ratio_n2']:.3g}")
 
 
 if __name__ == "__main__":
