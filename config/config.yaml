@@ -55,10 +55,14 @@ studies:
     omegas: [1.07, 1.95, 2.98]
     fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, x0: 0.5}
   convergence:
-    description: Sec. 3.1, Fig. 3 (n = 1, 2, 3) and its extension to n = 8
+    # Out to 1 % convergence of every reported displacement against the extrapolated limit
+    # (reached by n = 25, see the book), with an odd tail 17, 25, 33, 49 for the power-law
+    # fit: the exciter at midspan loads odd modes only, so an even n adds nothing there.
+    # n = 49 costs ~40 s of kernel time (the linear part of a step is O(n^2)).
+    description: Sec. 3.1, Fig. 3 (n = 1, 2, 3) and its extension to n = 49
     profile: literal
     parameter: n_modes
-    grid: {values: [1, 2, 3, 4, 5, 6, 7, 8]}
+    grid: {values: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 17, 25, 33, 49]}
     omegas: [1.95]
     fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
   examples-kbN:
@@ -121,6 +125,18 @@ studies:
     grid: {step: 2.945e+10, first: 1, last: 70}          # every other value of the paper's grid
     omegas: [1.95]
     fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
+  kbN-converged:
+    description: >-
+      The kbN sweep at omega = 1.95 with n = 25 modes instead of the paper's 2 (every
+      displacement within 1 % of its extrapolated limit, see the convergence chapter)
+    profile: literal
+    parameter: kbN
+    grid: {step: 2.945e+10, first: 1, last: 70}          # every other value of the paper's grid
+    omegas: [1.95]
+    fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5, n_modes: 25}
+    # A value at n = 25 costs ~15 times one at n = 2 (O(n^2) per step): half the periods of the
+    # other studies, still 100 transient periods of at least e^-1.5 decay each (see settings).
+    settings: {transient_periods: 100, sampled_periods: 100, dense_periods: 100}
   kbN-gravity-full:
     description: The kbN sweep at omega = 1.95 with gravity also acting on the vehicle masses
     profile: literal

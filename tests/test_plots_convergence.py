@@ -2,6 +2,7 @@
 against n."""
 
 import numpy as np
+import pytest
 from test_plots_data import synthetic_study
 
 from cvbvs.plots import convergence, convergence_measure
@@ -24,7 +25,7 @@ def test_measure_by_hand():
 def test_figure_lines_and_measure_panel():
     ds = synthetic_study("n_modes", values=[1, 2, 3, 4, 5])
     fig = convergence(ds, periods=2)
-    assert len([ax for ax in fig.axes if ax.get_visible()]) == 4
+    assert len([ax for ax in fig.axes if ax.get_visible()]) == 5
     a = fig.axes[0]
     lines = {ln.get_gid(): ln for ln in a.lines}
     assert set(lines) == {"n=1", "n=2", "n=3"}
@@ -48,3 +49,24 @@ def test_figure_lines_and_measure_panel():
     np.testing.assert_array_equal(measures["measure:yb_vehicle"].get_ydata(), m[ok])
     assert list(d.get_xticks()) == [1, 2, 3, 4, 5]
     assert [t.get_text() for t in fig.legends[0].get_texts()] == ["n = 1", "n = 2", "n = 3"]
+
+
+def test_limit_panel_against_a_known_power_law():
+    # ranges that follow a_inf + C n^-3 exactly: the panel's fit recovers p and the limit
+    from cvbvs.plots.convergence import limit_error
+
+    n_values = [1, 2, 3, 5, 9, 17, 33]
+    ds = synthetic_study("n_modes", values=n_values)
+    base = ds["yb_midspan"].isel(n_modes=0).values.copy()
+    base = base / np.ptp(base)
+    for i, n in enumerate(n_values):
+        ds["yb_midspan"][i] = base * (2.0 + 0.5 * n ** -3.0)
+    n, err, ex = limit_error(ds, "yb_midspan", None)
+    assert ex.rate == pytest.approx(3.0, abs=1e-4)
+    assert ex.limit == pytest.approx(2.0, rel=1e-8)
+    np.testing.assert_allclose(err, 0.25 * np.asarray(n_values, float) ** -3.0, rtol=1e-5)
+    fig = convergence(ds, periods=2)
+    e = fig.axes[4]
+    lines = {ln.get_gid(): ln for ln in e.lines}
+    assert "limit:yb_midspan" in lines and "fit:yb_midspan" in lines
+    assert e.get_xscale() == "log" and e.get_yscale() == "log"

@@ -6,7 +6,11 @@
   the most modes, over the reference's range (``waveform``), or the relative difference of the
   peak-to-peak range (``range``, meaningful for non-periodic motion too), on a log scale, for
   the modal coordinate yb1 and the physical beam displacement under the vehicle and the
-  exciter.
+  exciter;
+* the error of the peak-to-peak range against its *extrapolated* limit n -> infinity
+  (:func:`cvbvs.analysis.truncation.extrapolate`: a power law a_inf + C n^-p fitted to the
+  tail), log-log, with the fitted law dashed and the 1 % level dotted, for y2 and the physical
+  beam displacement at midspan, under the vehicle and under the exciter.
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ from typing import Sequence
 
 import numpy as np
 
+from ..analysis.truncation import extrapolate
 from . import style as st
 from .spectra import dense_per_period
 
@@ -22,6 +27,11 @@ from .spectra import dense_per_period
 RESPONSES = (("displacement", "y2"), ("displacement", "yb1"), ("yb_vehicle", None))
 MEASURED = (("displacement", "y2"), ("displacement", "yb1"), ("yb_vehicle", None),
             ("yb_exciter", None))
+#: responses whose range is extrapolated in the last panel
+EXTRAPOLATED = (("displacement", "y2"), ("yb_midspan", None), ("yb_vehicle", None),
+                ("yb_exciter", None))
+#: the convergence level the book reports the n of
+CONVERGED_RTOL = 0.01
 _N_STYLE = {1: dict(ls="--", color="tab:blue", lw=0.9),
             2: dict(ls="none", marker="o", mfc="none", color="tab:orange", ms=3, mew=0.6),
             3: dict(ls="-", color="black", lw=0.8)}
@@ -66,6 +76,21 @@ def convergence_measure(ds, variable: str = "displacement", dof: str | None = "y
     return n_values, out
 
 
+def range_sequence(ds, variable: str, dof: str | None):
+    """(n values, peak-to-peak range of the response) over the study's dense records."""
+    p = st.parameter_name(ds)
+    n_values = ds[p].values
+    ranges = np.array([np.ptp(_record(ds, i, variable, dof)) for i in range(n_values.size)])
+    return n_values, ranges
+
+
+def limit_error(ds, variable: str, dof: str | None):
+    """(n values, |range(n) - extrapolated range| / extrapolated range, the Extrapolation)."""
+    n, a = range_sequence(ds, variable, dof)
+    ex = extrapolate(n, a)
+    return n, ex.error(a), ex
+
+
 @st.styled
 def convergence(ds, show: Sequence[int] = (1, 2, 3),
                 responses: Sequence[tuple[str, str | None]] = RESPONSES,
@@ -75,7 +100,7 @@ def convergence(ds, show: Sequence[int] = (1, 2, 3),
     measure against n (last panel)."""
     p = st.parameter_name(ds)
     n_values = ds[p].values
-    n_panels = len(responses) + 1
+    n_panels = len(responses) + 2
     ncols = 2
     nrows = int(np.ceil(n_panels / ncols))
     fig = st.new_figure(st.FULL_WIDTH, 2.0 * nrows + 0.5)
@@ -135,6 +160,7 @@ def convergence(ds, show: Sequence[int] = (1, 2, 3),
         ax.set_ylabel(f"|range r(n) − range r({ref})| / range r({ref})")
     ax.legend(loc="best", fontsize=6)
     st.panel_letter(ax, f"({chr(ord('a') + len(responses))}) convergence to n = {ref}")
+    _limit_panel(ds, axes[len(responses) + 1], f"({chr(ord('a') + len(responses) + 1)})")
     if title:
         fig.suptitle(f"Galerkin truncation, {st.omega_text(ds)}")
     return st.tag_source(fig, [ds])
@@ -145,3 +171,27 @@ def _measure_label(ds, variable, dof):
         return f"{dof} (modal)" if dof.startswith("yb") else dof
     return {"yb_vehicle": "$y_b$ at vehicle", "yb_exciter": "$y_b$ at exciter",
             "yb_midspan": "$y_b$ at midspan"}.get(variable, variable)
+
+
+def _limit_panel(ds, ax, letter):
+    p = st.parameter_name(ds)
+    markers = "osD^"
+    for j, (variable, dof) in enumerate(EXTRAPOLATED):
+        try:
+            n, err, ex = limit_error(ds, variable, dof)
+        except (KeyError, ValueError):  # response not recorded, or too few changing points
+            continue
+        ok = np.isfinite(err) & (err > 0)
+        line, = ax.loglog(n[ok], err[ok], marker=markers[j % 4], ms=5.0 - j, mfc="none",
+                          mew=0.8, lw=0, label=f"{_measure_label(ds, variable, dof)}, "
+                                                f"p = {ex.rate:.2f}")
+        line.set_gid(f"limit:{_name(variable, dof)}")
+        fit_n = np.linspace(min(ex.n_fit), max(n), 50)
+        fit, = ax.loglog(fit_n, np.abs(ex.model(fit_n) - ex.limit) / abs(ex.limit), ls="--",
+                         lw=0.6, color=line.get_color())
+        fit.set_gid(f"fit:{_name(variable, dof)}")
+    ax.axhline(CONVERGED_RTOL, ls=":", lw=0.6, color="0.4")
+    ax.set_xlabel(st.label(ds, p, short=True))
+    ax.set_ylabel("|range(n) − range(∞)| / range(∞)")
+    ax.legend(loc="best", fontsize=5.5)
+    st.panel_letter(ax, f"{letter} against the extrapolated limit, C n^−p")

@@ -82,7 +82,8 @@ def _paper(kind, inputs, caption, **options):
 def _build_paper_figures() -> dict[str, dict[str, Any]]:
     figs: dict[str, dict[str, Any]] = {
         "fig03": _paper("convergence", [("convergence", 1.95)],
-                        "Fig. 3: responses of y2 and yb for n = 1, 2, 3, and convergence to n = 8"),
+                        "Fig. 3: responses of y2 and yb for n = 1, 2, 3, convergence to the "
+                        "largest n and against the extrapolated limit"),
     }
     bif = {  # figure number at omega = 1.95, figure number of the two other speeds
         "kbN": (5, 9, (1.58, 3.15)), "mu": (10, 14, (1.15, 3.15)),

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import yaml
 
+from . import convergence_limit
 from . import dynamics as dyn
 from . import fragments as fr
 
@@ -64,6 +65,8 @@ def fragments_of(data: fr.BookData) -> dict[str, str]:
         "variants.md": fr.variant_notes_md(data),
         "convergence.md": fr.convergence_md(data),
         "convergence_claims.md": fr.claims_table_md(data, "3.1", []),
+        "convergence_limit.md": convergence_limit.limit_md(data),
+        "convergence_variant.md": convergence_limit.converged_variant_md(data),
         "claims_summary.md": fr.claims_summary_md(data),
         "claims.md": fr.claims_chapter_md(data),
         "findings.md": fr.findings_md(data),
