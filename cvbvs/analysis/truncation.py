@@ -33,6 +33,7 @@ class Extrapolation:
     coefficient: float  #: C
     n_fit: tuple  #: the n the fit used
     rms_residual: float  #: of the fit, relative to |a_inf|
+    at_bound: bool = False  #: p ran into a bound of the search: the tail is no power law
 
     def error(self, a) -> np.ndarray:
         """|a - a_inf| / |a_inf|."""
@@ -73,7 +74,8 @@ def extrapolate(n, a, tail: int = TAIL_POINTS, p_bounds=(0.5, 8.0)) -> Extrapola
     (limit, C), ss = solve(best.x)
     return Extrapolation(limit=float(limit), rate=float(best.x), coefficient=float(C),
                          n_fit=tuple(int(k) for k in nn),
-                         rms_residual=float(np.sqrt(ss / nn.size) / abs(limit)))
+                         rms_residual=float(np.sqrt(ss / nn.size) / abs(limit)),
+                         at_bound=bool(min(abs(best.x - b) for b in p_bounds) < 1e-3))
 
 
 def first_converged(n, error, tol: float) -> int | None:

@@ -14,6 +14,8 @@ Self-contained (new functions only) so that it can live beside :mod:`cvbvs.repor
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 
 from ..analysis.truncation import changing, extrapolate, first_converged
@@ -52,6 +54,13 @@ def limit_rows(ds) -> list[dict]:
     return rows
 
 
+def _rate(ex) -> str:
+    """The fitted p, or a note when the fit ran into its bounds (no power-law tail yet)."""
+    if ex.at_bound:
+        return f"{num(ex.rate, 3)} (at the fit's bound: no power-law tail)"
+    return num(ex.rate, 3)
+
+
 def _pct(x) -> str:
     if x is None or not np.isfinite(x):
         return "–"
@@ -76,7 +85,7 @@ def limit_md(data: BookData) -> str:
                 ["response", f"a({n_max})", "a(∞)", "rate p", "fit on n", "error at n = 2",
                  f"error at n = {n_max}", f"first n within {pct(CONVERGED_RTOL, 1.0)}"],
                 [[r["label"], num(r["a"][int(np.argmax(r["n"]))]),
-                  num(r["ex"].limit), num(r["ex"].rate, 3),
+                  num(r["ex"].limit), _rate(r["ex"]),
                   ", ".join(str(k) for k in r["ex"].n_fit), _pct(r["err_n2"]),
                   _pct(r["err_max"]), str(r["converged"]) if r["converged"] else "not reached"]
                  for r in rows], "lrrrlrrr"))
@@ -95,14 +104,46 @@ def limit_md(data: BookData) -> str:
                            "million (modes the loads at b and x0 do not excite there): "
                            + "; ".join(f"{lab}: n = {', '.join(map(str, ks))}"
                                        for lab, ks in flat.items()) + ".")
+            out.append(_unloaded_modes_sentence(ds, n_max))
             mid = next((r for r in rows if r["variable"] == "yb_midspan"), None)
             if mid is not None:
-                out.append(f" The rate at midspan, p = {num(mid['ex'].rate, 3)}, is the n^−3 of "
-                           "the static point-load series under its load (the exciter is at "
+                p_mid = mid["ex"].rate
+                verb = "matches" if abs(p_mid - 3.0) < 0.3 else "differs from"
+                out.append(f" The rate at midspan, p = {num(p_mid, 3)}, {verb} the n^−3 of the "
+                           "static point-load series under its load (the exciter is at "
                            "midspan); the test `tests/test_verification_winkler.py` checks "
                            "that rate and the limit against the exact Green's function of the "
                            "Winkler beam.\n")
     return "\n".join(out) + "\n"
+
+
+def _unloaded_modes_sentence(ds, n_max: int) -> str:
+    """Which modes the vehicle (at b) and the exciter (at x0) do not load: sin(j pi x) = 0."""
+    try:
+        c = json.loads(ds.attrs["coefficients_first_value"])
+        b, x0 = float(c["b"]), float(c["x0"])
+    except (KeyError, ValueError, TypeError):
+        return ""
+    j = np.arange(1, n_max + 1)
+    at_b = np.abs(np.sin(j * np.pi * b)) < 1e-12
+    at_x0 = np.abs(np.sin(j * np.pi * x0)) < 1e-12
+    neither = j[at_b & at_x0]
+    if not at_x0.any():
+        return ""
+    text = (f" With the vehicle at b = {num(b)} and the exciter at x0 = {num(x0)}, the modes "
+            f"j = {_modes(j[at_x0])} have a node under the exciter (sin(j π x0) = 0): the "
+            f"harmonic force does not load them and they add nothing to the displacement "
+            f"there")
+    if neither.size:
+        text += (f"; j = {_modes(neither)} have a node under the vehicle too and are loaded "
+                 f"only through the cubic coupling, so adding one of them barely changes any "
+                 f"response (the reason two successive n could look converged)")
+    return text + "."
+
+
+def _modes(j) -> str:
+    j = [int(k) for k in j]
+    return ", ".join(map(str, j[:4])) + (", …" if len(j) > 4 else "")
 
 
 def _common_values(a, b):
