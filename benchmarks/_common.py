@@ -9,9 +9,11 @@ and the minimum (and median) is reported, because the machine is shared and nois
 
 from __future__ import annotations
 
+import functools
 import os
 import statistics
 import subprocess
+import sys
 import time
 import warnings
 
@@ -20,6 +22,7 @@ from numba import njit
 from scipy.integrate import solve_ivp
 
 from cvbvs.model.dimensionless import coefficients
+from cvbvs.solve.integrate import kernel_arguments
 from cvbvs.solve.kernels import _linear_derivative, _load_and_cubic
 from cvbvs.model.system import System, assemble, static_equilibrium
 from cvbvs.model.profile import load_profile
@@ -169,9 +172,6 @@ def analytic_jacobian(system: System):
     gd[2:] = -system.phi_b
     ge = np.zeros(m)
     ge[1], ge[0] = 1.0, -1.0
-    t = system.tensor
-    tj, ti, tk, tl = (np.asarray(x) + 2 for x in (t.j, t.i, t.k, t.l))
-    cf = np.asarray(system.tensor_coef)
     Minv, K, C = system.Minv, system.K, system.C
     J = np.zeros((N, N))
     J[:m, m:] = np.eye(m)
@@ -183,9 +183,7 @@ def analytic_jacobian(system: System):
         Kt = K.copy()
         Kt[0] += 3 * kt2 * d * d * gd - 3 * ks2 * e * e * ge
         Kt[1] += 3 * ks2 * e * e * ge
-        np.add.at(Kt, (tj, ti), cf * q[tk] * q[tl])
-        np.add.at(Kt, (tj, tk), cf * q[ti] * q[tl])
-        np.add.at(Kt, (tj, tl), cf * q[ti] * q[tk])
+        Kt[2:, 2:] += system.cubic.jacobian(q[2:])
         Ct = C.copy()
         Ct[0] += 3 * ct2 * dd * dd * gd - 3 * cs2 * de * de * ge
         Ct[1] += 3 * cs2 * de * de * ge
@@ -211,10 +209,10 @@ def check_jacobian(system: System, jac, z: np.ndarray) -> float:
 
 
 @njit(cache=False)
-def _rhs_nb(tau, z, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, tj, ti, tk, tl, tc):
+def _rhs_nb(tau, z, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, ce, cp):
     """System.rhs compiled: the kernel's own force routine and linear part (no copy of them)."""
     r = np.empty(m)
-    _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, tj, ti, tk, tl, tc, r)
+    _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r)
     out = np.empty(2 * m)
     _linear_derivative(z, r, m, MiK, MiC, Mi, out)
     return out
@@ -222,14 +220,9 @@ def _rhs_nb(tau, z, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, tj, ti,
 
 def numba_rhs(system: System):
     """A compiled copy of System.rhs (same arithmetic), for the strongest scipy baseline."""
-    t = system.tensor
     args = (system.m, system.omega_tau, np.ascontiguousarray(system.Minv @ system.K),
             np.ascontiguousarray(system.Minv @ system.C), np.ascontiguousarray(system.Minv),
-            np.ascontiguousarray(system.phi_b), np.ascontiguousarray(system.f_static),
-            np.ascontiguousarray(system.f_dyn), np.ascontiguousarray(system.vehicle_cubic),
-            np.ascontiguousarray(t.j, dtype=np.int64), np.ascontiguousarray(t.i, dtype=np.int64),
-            np.ascontiguousarray(t.k, dtype=np.int64), np.ascontiguousarray(t.l, dtype=np.int64),
-            np.ascontiguousarray(system.tensor_coef))
+            *kernel_arguments(system))
 
     def rhs(tau, z):
         return _rhs_nb(tau, z, *args)
@@ -279,3 +272,75 @@ def fmt_sci(x: float, digits: int = 1) -> str:
     if x is None or not np.isfinite(x):
         return "  --   " if x is None or np.isnan(x) else "  inf  "
     return f"{x:.{digits}e}"
+
+
+# --- the cubic tensor path of the code before the quadrature (for comparisons) -------------
+
+#: The last commit whose kernel evaluated the foundation's cubic with the sparse modal tensor
+#: (cvbvs.galerkin.cubic_tensor) instead of the exact quadrature.
+TENSOR_REVISION = "0fc245d"
+
+
+def tensor_kernel(revision: str = TENSOR_REVISION):
+    """integrate_steps of ``revision``'s cvbvs/kernels.py (read with ``git show``), JIT-compiled.
+
+    The source is written to a per-revision temporary directory so that numba's cache works
+    across runs.  Raises RuntimeError when the git history is not available.
+    """
+    import importlib.util
+    import tempfile
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    done = subprocess.run(["git", "-C", str(root), "show", f"{revision}:cvbvs/kernels.py"],
+                          capture_output=True, text=True, timeout=30)
+    if done.returncode != 0:
+        raise RuntimeError(f"git show {revision}:cvbvs/kernels.py failed: {done.stderr.strip()}")
+    where = Path(tempfile.gettempdir()) / f"cvbvs-tensor-kernel-{revision}"
+    where.mkdir(exist_ok=True)
+    path = where / "tensor_kernels.py"
+    if not path.is_file() or path.read_text() != done.stdout:
+        path.write_text(done.stdout)
+    name = f"tensor_kernels_{revision}"
+    if name not in sys.modules:  # numba's cache needs the module importable by name
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name].integrate_steps
+
+
+@functools.lru_cache(maxsize=None)
+def _cached_tensor(n_modes: int, projection: str):
+    from cvbvs.model.galerkin import cubic_tensor
+
+    return cubic_tensor(n_modes, projection)
+
+
+def tensor_arguments(system: System) -> tuple:
+    """The old kernel's non-linear arguments: the sparse tensor with kbN folded in."""
+    c = system.coeffs
+    t = _cached_tensor(c.n_modes, c.cubic_projection)
+    return (np.ascontiguousarray(system.phi_b), np.ascontiguousarray(system.f_static),
+            np.ascontiguousarray(system.f_dyn), np.ascontiguousarray(system.vehicle_cubic),
+            t.j, t.i, t.k, t.l, np.ascontiguousarray(c.kbN * t.coef))
+
+
+class tensor_path:
+    """Context manager: cvbvs.simulate.run integrates with the old tensor kernel inside it.
+
+    Everything else of a run (set-up, matrices, initial state, records) is the current code;
+    only the kernel and its cubic arguments are swapped, in ``run``'s own namespace.
+    """
+
+    def __enter__(self):
+        kernel = tensor_kernel()
+        self._names = run.__globals__
+        self._saved = {k: self._names[k] for k in ("integrate_steps", "kernel_arguments")}
+        self._names["integrate_steps"] = kernel
+        self._names["kernel_arguments"] = tensor_arguments
+        return self
+
+    def __exit__(self, *exc):
+        self._names.update(self._saved)
+        return False
