@@ -58,6 +58,28 @@ Decision, in order (thresholds are keyword arguments, defaults in brackets):
    broadband -> **quasi-periodic**; lambda < -lyap_zero (an attracting orbit whose period is
    above max_period, or not yet reached) or zero-but-broadband -> **undecided**.
    Without one: broadband -> **chaotic**, else -> **quasi-periodic**.
+
+   *Precision of lambda.*  With ``lyapunov_interval`` (its confidence interval, see
+   :func:`cvbvs.analysis.lyapunov.batch_means`), a verdict that rests on the *sign* of
+   lambda counts only when the interval excludes zero: lambda > lyap_chaos with an interval
+   reaching 0 gives **undecided** (reason: "sign of lambda not resolved"), and it does not
+   stop the settling test of item 3 either.  The quasi-periodic verdict rests on lambda ~ 0,
+   which an interval around 0 supports, and the "attracting" undecided stays undecided
+   either way.
+
+   *More than one forcing frequency* (``forcing_frequencies`` >= 2, samples taken at the
+   period of the first).  A linear oscillator forced at two incommensurate frequencies has an
+   attracting torus: its largest exponent is minus the damping rate, not zero (the second
+   forcing phase is time, not a state variable, so it contributes no neutral direction).  A
+   negative lambda then says nothing against quasi-periodicity, and the rule is: (i) the
+   samples do not repeat at any k <= N/2 (the period test of item 2, tolerance and
+   separation, extended from max_period to N/2): forcing frequencies in the ratio p/q give a
+   sequence of period q, which is labelled period-q when q <= max_period and **undecided**
+   ("repeats every q periods") when max_period < q <= N/2 -- never quasi-periodic; (ii) the
+   Poincare-sequence spectrum is discrete (the samples lie on a smooth closed curve x_i =
+   g(i rho)); (iii) lambda is not chaotic (above).  Then **quasi-periodic**, whatever the
+   sign of lambda.  A ratio p/q with q > N/2 cannot be told from an irrational one in N
+   samples; this is a limit of any finite record.
 5. **undecided** also when fewer than 4 samples exist.
 """
 
@@ -175,13 +197,18 @@ def _settling(quarters, o) -> bool:
 
 
 def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: float | None = None,
-             spectrum=None, **options) -> Classification:
+             lyapunov_interval: tuple[float, float] | None = None, spectrum=None,
+             forcing_frequencies: int = 1, **options) -> Classification:
     """Classify the motion behind ``poincare`` (N,) or (N, d); see the module docstring.
 
     scale: per-column attractor size (d,); else the range of ``dense`` (M, d) per column; else
         :func:`attractor_scale` of the samples.
     lyapunov: largest exponent per forcing period, if computed.
+    lyapunov_interval: its confidence interval (low, high) per forcing period, if known (NaN
+        bounds: not known).
     spectrum: the :class:`~cvbvs.analysis.spectrum.FrequencyComponents` of the dense record.
+    forcing_frequencies: how many frequencies force the system (the samples are taken at the
+        period of the first); 1 for the CVBVS.
     """
     unknown = set(options) - set(DEFAULTS)
     if unknown:
@@ -192,6 +219,9 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
     x = x[:, keep]
     n = x.shape[0]
     lam = np.nan if lyapunov is None else float(lyapunov)
+    low, high = (np.nan, np.nan) if lyapunov_interval is None else map(float, lyapunov_interval)
+    sign_known = not (np.isfinite(low) and np.isfinite(high)) or low > 0 or high < 0
+    positive = lam > o["lyap_chaos"] and sign_known  # a chaotic exponent that counts
     spec_bb = np.nan if spectrum is None else float(spectrum.continuous_fraction)
     spec_label = "" if spectrum is None else spectrum.label()
     base = dict(tolerance=o["rtol"], spectrum_broadband=spec_bb, spectrum_label=spec_label,
@@ -256,7 +286,7 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
                       f"period {kh} reached only in the second half (residual {half:.3g} "
                       f"there, {residuals[kh - 1]:.3g} over the window > {o['rtol']:g})",
                       period=kh, **common)
-    if settling and not lam > o["lyap_chaos"]:
+    if settling and not positive:
         return result("transient", "transient",
                       f"residual at k={kh} still falling ({quarters[0]:.3g} -> "
                       f"{quarters[-1]:.3g} over the four quarters)", period=kh, **common)
@@ -275,8 +305,14 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
         return result("undecided", "undecided", f"not periodic up to {kmax}; {n} samples and "
                       "the dense record are too short for a spectrum", **common)
     common.update(pbb=pbb)
+    if np.isfinite(lam) and lam > o["lyap_chaos"] and not sign_known:
+        return result("undecided", "undecided", f"lambda = {lam:.3g} per period > "
+                      f"{o['lyap_chaos']:g} but its interval [{low:.3g}, {high:.3g}] includes 0: "
+                      f"sign of lambda not resolved; {how}", **common)
+    if forcing_frequencies > 1:
+        return _several_forcings(xs, lam, broadband, how, o, result, common)
     if np.isfinite(lam):
-        if lam > o["lyap_chaos"]:
+        if positive:
             return result("chaotic", "chaotic", f"lambda = {lam:.3g} per period > "
                           f"{o['lyap_chaos']:g}; {how}", **common)
         if abs(lam) <= o["lyap_zero"] and not broadband:
@@ -293,3 +329,29 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
                       **common)
     return result("quasi-periodic", "quasi-periodic",
                   f"not periodic up to {kmax}; discrete spectrum: {how}", **common)
+
+
+def _several_forcings(xs, lam, broadband, how, o, result, common) -> Classification:
+    """Item 4 when more than one frequency forces the system (module docstring)."""
+    if lam > o["lyap_chaos"]:
+        return result("chaotic", "chaotic", f"lambda = {lam:.3g} per period > "
+                      f"{o['lyap_chaos']:g}; {how}", **common)
+    residuals = [residual(xs, k) for k in range(1, xs.shape[0] // 2 + 1)]
+    for k in range(o["max_period"] + 1, len(residuals) + 1):
+        r = residuals[k - 1]
+        if r <= o["rtol"] and r <= o["separation"] * min(residuals[:k - 1]):
+            return result("undecided", "undecided",
+                          f"samples repeat every {k} periods (> max_period "
+                          f"{o['max_period']}) within {o['rtol']:g}: a long periodic orbit "
+                          f"(commensurate forcing frequencies), not a torus", **common)
+    if broadband:
+        if np.isfinite(lam):  # broadband, yet lambda is not positive
+            return result("undecided", "undecided", f"lambda = {lam:.3g} per period is not "
+                          f"chaotic but the spectrum is broadband ({how})", **common)
+        return result("chaotic", "chaotic", f"several forcing frequencies, no repeat up to "
+                      f"{len(residuals)} periods, broadband: {how}", **common)
+    lam_text = f"lambda = {lam:.3g} per period (attracting torus allowed); " \
+        if np.isfinite(lam) else ""
+    return result("quasi-periodic", "quasi-periodic",
+                  f"several forcing frequencies; {lam_text}no repeat up to {len(residuals)} "
+                  f"periods and discrete spectrum ({how})", **common)

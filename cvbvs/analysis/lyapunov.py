@@ -14,23 +14,134 @@ which integrates the state and the tangent vector(s) (shape (n,) or (n, k)) over
 (a multiple of the renormalisation interval).  ``state`` is opaque here: a vector, a (t, x) pair
 (see :class:`cvbvs.analysis.ode.ODE`), or whatever the CVBVS kernel needs.
 
-Convergence diagnostic: the running estimate after every renormalisation is kept; its drift is
-max - min of the running estimate over the last half of the run (a converged estimate moves
-little there), and a standard error comes from the spread of 10 batch means of the local
-growth rates.  ``converged`` is True when the drift is below ``drift_atol + drift_rtol |lambda|``
-(defaults: 0.01 per forcing period when a period is given, else 0.01 per unit time; drift_rtol
-0.05).  A periodic orbit with a neutral direction (an autonomous flow, a quasi-periodic torus)
-converges slowly, like log(t)/t: judge "approximately zero" with that in mind.
+Precision: the estimate is the mean of the log growths g_1 .. g_N of the renormalisation
+intervals, and its standard error comes from **non-overlapping batch means**
+(:func:`batch_means`): b = floor(sqrt(N)) consecutive g_i per batch, a = floor(N / b)
+batches (the N - a b earliest g_i, the least settled tangent, are left out of the batches but
+not of the mean), sigma^2 = b * var(batch means) estimates the asymptotic variance of the
+sum, and se = sigma / sqrt(N).  The sqrt(N) rule is Flegal & Jones (Ann. Statist. 38, 2010,
+1034-1070): batches must grow so that their means decorrelate (the g_i of a chaotic flow are
+correlated over a few intervals), and their number must grow so that sigma^2 settles; b ~
+N^(1/2) makes the estimator consistent with both errors of the same order.  The confidence
+interval is mean +- t_{a-1} se (Student t with a - 1 degrees of freedom; at least
+:data:`MIN_BATCHES` batches, else NaN).
+
+Adaptive length (:func:`extend_until_precise`): go on renormalising until the half-width of
+the interval is at most max(rtol |lambda|, atol) -- the absolute floor because a relative
+tolerance cannot be met at lambda = 0 -- or a budget runs out (fixed-width stopping, Jones,
+Haran, Caffo & Neath, JASA 101, 2006, 1537-1547; checked after each 25 % growth of the run,
+so few looks bias the interval little).
+
+Convergence diagnostic, kept besides: the running estimate after every renormalisation; its
+drift is max - min of the running estimate over the last half of the run.  ``converged`` is
+True when the drift is below ``drift_atol + drift_rtol |lambda|`` (defaults: 0.01 per forcing
+period when a period is given, else 0.01 per unit time; drift_rtol 0.05).  A periodic orbit
+with a neutral direction (an autonomous flow, a quasi-periodic torus) converges slowly, like
+log(t)/t: judge "approximately zero" with that in mind.
 """
 
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
+from statistics import NormalDist
 from typing import Any, Callable
 
 import numpy as np
 
 Advance = Callable[[Any, np.ndarray, float], tuple[Any, np.ndarray]]
+
+CONFIDENCE = 0.95  #: level of every Lyapunov confidence interval
+#: fewest batches of an interval: the t quantile of t_quantile is exact to 4e-4 from 4 degrees
+#: of freedom on, and fewer batches give no usable variance
+MIN_BATCHES = 5
+#: the adaptive run grows by this fraction of its length between two checks (at least
+#: MIN_EXTENSION intervals)
+GROWTH = 0.25
+MIN_EXTENSION = 20
+
+
+def t_quantile(p: float, dof: int) -> float:
+    """Quantile p of Student's t with ``dof`` degrees of freedom: the Cornish-Fisher expansion
+    in 1/dof of Abramowitz & Stegun 26.7.5 (relative error < 4e-4 for p <= 0.975 and dof >=
+    4, < 1e-6 from dof = 10; numpy and the standard library only, so a per-value job need not
+    import scipy)."""
+    z = NormalDist().inv_cdf(p)
+    g1 = (z**3 + z) / 4
+    g2 = (5 * z**5 + 16 * z**3 + 3 * z) / 96
+    g3 = (3 * z**7 + 19 * z**5 + 17 * z**3 - 15 * z) / 384
+    g4 = (79 * z**9 + 776 * z**7 + 1482 * z**5 - 1920 * z**3 - 945 * z) / 92160
+    return z + g1 / dof + g2 / dof**2 + g3 / dof**3 + g4 / dof**4
+
+
+@dataclass(frozen=True)
+class Interval:
+    """A mean with its batch-means standard error and confidence interval."""
+
+    estimate: float
+    stderr: float
+    low: float
+    high: float
+    n: int  #: values averaged
+    batches: int  #: a
+    batch_size: int  #: b
+    confidence: float = CONFIDENCE
+
+    @property
+    def half_width(self) -> float:
+        return 0.5 * (self.high - self.low)
+
+    def meets(self, rtol: float, atol: float) -> bool:
+        """Half-width <= max(rtol |estimate|, atol)."""
+        return bool(np.isfinite(self.half_width)
+                    and self.half_width <= max(rtol * abs(self.estimate), atol))
+
+    def excludes_zero(self) -> bool:
+        return bool(self.low > 0 or self.high < 0)
+
+
+def batch_means(values, confidence: float = CONFIDENCE) -> Interval:
+    """Mean of ``values`` with its non-overlapping batch-means interval (module docstring).
+
+    Non-finite values give a NaN estimate; fewer than :data:`MIN_BATCHES` batches a NaN
+    interval around the mean."""
+    x = np.asarray(values, dtype=float).reshape(-1)
+    n = x.size
+    if n == 0 or not np.all(np.isfinite(x)):
+        return Interval(np.nan, np.nan, np.nan, np.nan, n, 0, 0, confidence)
+    mean = float(x.mean())
+    b = max(1, int(np.sqrt(n)))
+    a = n // b
+    if a < MIN_BATCHES:
+        return Interval(mean, np.nan, np.nan, np.nan, n, a, b, confidence)
+    means = x[n - a * b:].reshape(a, b).mean(axis=1)
+    se = float(np.sqrt(b * np.var(means, ddof=1) / n))
+    half = t_quantile(0.5 + 0.5 * confidence, a - 1) * se
+    return Interval(mean, se, mean - half, mean + half, n, a, b, confidence)
+
+
+def extend_until_precise(log_growth, more: Callable[[int], np.ndarray], *, rtol: float,
+                         atol: float, max_n: int, confidence: float = CONFIDENCE
+                         ) -> tuple[np.ndarray, Interval, bool]:
+    """Append ``more(k)`` (the next k log growths) to ``log_growth`` until the interval of
+    their mean meets ``rtol``/``atol`` or ``max_n`` values are reached.
+
+    ``more`` may return fewer than k values (the run stopped); non-finite ones end the run
+    and are dropped.  Returns (all log growths, their interval, tolerance met).
+    """
+    g = np.asarray(log_growth, dtype=float).reshape(-1)
+    while True:
+        iv = batch_means(g, confidence)
+        met = iv.meets(rtol, atol)
+        if met or g.size >= max_n or not np.isfinite(iv.estimate):
+            return g, iv, met
+        k = min(max_n - g.size, max(MIN_EXTENSION, int(np.ceil(GROWTH * g.size))))
+        new = np.asarray(more(k), dtype=float).reshape(-1)
+        finite = np.isfinite(new)
+        stop = new.size < k or not finite.all()
+        g = np.concatenate([g, new[:np.argmin(finite) if not finite.all() else new.size]])
+        if stop:
+            iv = batch_means(g, confidence)
+            return g, iv, iv.meets(rtol, atol)
 
 
 @dataclass
@@ -41,7 +152,9 @@ class LyapunovResult:
     times: np.ndarray  #: time since the start of the averaging at each renormalisation
     running: np.ndarray  #: running estimate of the largest exponent (per unit time)
     drift: float  #: max - min of ``running`` over the last half (per unit time)
-    stderr: float  #: standard error from 10 batch means (per unit time)
+    stderr: float  #: batch-means standard error (per unit time; :func:`batch_means`)
+    ci_low: float  #: confidence interval of ``exponent`` (level :data:`CONFIDENCE`)
+    ci_high: float
     converged: bool
     renorm_interval: float
     n_renorm: int
@@ -76,6 +189,7 @@ def benettin(advance: Advance, state, *, renorm_interval: float, n_renorm: int,
              n_transient: int = 0, tangent: np.ndarray | None = None, n_exponents: int = 1,
              dim: int | None = None, period: float | None = None, seed: int = 0,
              drift_atol: float | None = None, drift_rtol: float = 0.05,
+             rtol: float | None = None, atol: float = 0.0, max_renorm: int | None = None,
              ) -> tuple[LyapunovResult, Any]:
     """Leading Lyapunov exponent(s) of the system behind ``advance``.
 
@@ -88,6 +202,9 @@ def benettin(advance: Advance, state, *, renorm_interval: float, n_renorm: int,
     tangent: initial tangent vector(s), (n,) or (n, k); default a seeded random orthonormal set
         of ``n_exponents`` vectors in dimension ``dim``.
     period: the forcing period, to report the exponent per period as well.
+    rtol, atol, max_renorm: with ``rtol``, go on after ``n_renorm`` intervals until the
+        interval of the largest exponent (per unit time) has a half-width <= max(rtol |lambda|,
+        atol), or ``max_renorm`` intervals (:func:`extend_until_precise`).
 
     Returns (result, final state).
     """
@@ -104,17 +221,35 @@ def benettin(advance: Advance, state, *, renorm_interval: float, n_renorm: int,
     for _ in range(n_transient):
         state, V = advance(state, V, renorm_interval)
         V, _ = _renormalise(V)
-    logs = np.empty((n_renorm, 1 if V.ndim == 1 else V.shape[1]))
-    for i in range(n_renorm):
-        state, V = advance(state, V, renorm_interval)
-        if not np.all(np.isfinite(V)):
-            logs[i:] = np.nan
-            break
-        V, logs[i] = _renormalise(V)
+    rows = []
+    run = {"state": state, "V": V}
+
+    def more(k: int) -> np.ndarray:
+        """The next k renormalisations; the leading log growth per unit time of each."""
+        first = len(rows)
+        for _ in range(k):
+            run["state"], W = advance(run["state"], run["V"], renorm_interval)
+            if not np.all(np.isfinite(W)):
+                rows.append(np.full(1 if W.ndim == 1 else W.shape[1], np.nan))
+                break
+            run["V"], growth = _renormalise(W)
+            rows.append(growth)
+        return np.array([r[0] for r in rows[first:]]) / renorm_interval
+
+    first = more(n_renorm)
+    logs = np.array(rows)
+    if rtol is not None and first.size == n_renorm and np.all(np.isfinite(first)):
+        used, _, _ = extend_until_precise(first, more, rtol=rtol, atol=atol,
+                                          max_n=max(n_renorm, max_renorm or n_renorm))
+        logs = np.array(rows[:used.size])  # a non-finite extension is dropped
+    if logs.shape[0] < n_renorm:  # a non-finite tangent ended the fixed-length run
+        logs = np.vstack([logs, np.full((n_renorm - logs.shape[0], logs.shape[1]), np.nan)])
     res = from_log_growth(logs, renorm_interval, period=period, drift_atol=drift_atol,
                           drift_rtol=drift_rtol, transient=n_transient * renorm_interval)
     res.settings["seed"] = seed
-    return res, state
+    if rtol is not None:
+        res.settings.update(rtol=rtol, atol=atol, max_renorm=max_renorm)
+    return res, run["state"]
 
 
 def from_log_growth(log_growth, renorm_interval: float, *, period: float | None = None,
@@ -135,16 +270,15 @@ def from_log_growth(log_growth, renorm_interval: float, *, period: float | None 
     exponents = np.sum(logs, axis=0) / times[-1]
     half = running[n_renorm // 2:]
     drift = float(np.max(half) - np.min(half)) if half.size else np.nan
-    nb = 10 if n_renorm >= 20 else max(1, n_renorm // 2)
-    batches = np.array([b.mean() for b in np.array_split(logs[:, 0], nb)]) / renorm_interval
-    stderr = float(np.std(batches, ddof=1) / np.sqrt(nb)) if nb > 1 else np.nan
+    iv = batch_means(logs[:, 0] / renorm_interval)
     lam = float(exponents[0])
     if drift_atol is None:
         drift_atol = 0.01 / period if period else 0.01
     converged = bool(np.isfinite(drift) and drift <= drift_atol + drift_rtol * abs(lam))
     return LyapunovResult(
         exponent=lam, per_period=lam * period if period else np.nan, exponents=exponents,
-        times=times, running=running, drift=drift, stderr=stderr, converged=converged,
+        times=times, running=running, drift=drift, stderr=iv.stderr, ci_low=iv.low,
+        ci_high=iv.high, converged=converged,
         renorm_interval=float(renorm_interval), n_renorm=int(n_renorm),
         transient=float(transient), period=period,
         settings={"drift_atol": drift_atol, "drift_rtol": drift_rtol})
