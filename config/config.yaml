@@ -23,7 +23,15 @@ settings:
   steps_per_period: 512
   dense_per_period: 16
   dense_periods: 120          # a whole number of periods divisible by 2, 3, 4, 5, 6, 8, 10, 12
-  lyapunov: true              # largest Lyapunov exponent over the sampled periods
+  lyapunov: true              # largest Lyapunov exponent from the sampled periods on
+  # ... to a 95 % interval of half-width <= 5 % of |lambda| or 0.01 per period (the floor for
+  # lambda ~ 0), within 16 000 periods: on the diagnostic profile's chaotic points the
+  # per-period log growth has an asymptotic spread of ~1.2 (measured at kbN = 1.03075e12,
+  # fp = 0.03167), so 5 % of lambda ~ 0.4 takes ~14 000 periods (~7 s of kernel at n = 2);
+  # the paper's studies (period-1, lambda = -1.5 .. -4.8) meet it within 200 - 400 periods.
+  lyapunov_rtol: 0.05
+  lyapunov_atol: 0.01
+  lyapunov_max_periods: 16000
 
 studies:
   kbN:
@@ -141,7 +149,9 @@ studies:
   # A map is a study over a grid of omegas with `map: true`; each omega's row of values runs
   # as one batch job (`batch`), which saves a job's start-up per value.  Map settings: 200
   # transient + 120 sampled periods (the literal profile's transients decay by e^-1.5 per
-  # period or faster); the diagnostic profile's weak damping needs 1000.
+  # period or faster); the diagnostic profile's weak damping needs 1000.  Their Lyapunov
+  # budget is 1200 periods (10x the sampled ones: about 20 % precision on a chaotic value
+  # with lambda ~ 0.4; values that do not meet 5 % are flagged lyapunov_tolerance_met = 0).
   map-literal-fp:
     description: >-
       Literal profile, omega x fp (10^4 values): omega over three decades around every
@@ -152,7 +162,8 @@ studies:
     grid: {from: 1.0e-3, to: 1.0, num: 100, spacing: log}
     omegas: {from: 0.5, to: 600.0, num: 100, spacing: log}
     fixed: {kbN: 1.045475e+12, mu: 5.3e-2, b: 0.25, x0: 0.5}
-    settings: {sampled_periods: 120, dense_periods: 120}
+    settings: {sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200}
     batch: 100
     map: true
   map-literal-kbN:
@@ -163,7 +174,8 @@ studies:
     grid: {from: 1.0e+9, to: 1.0e+14, num: 60, spacing: log}
     omegas: {from: 0.5, to: 600.0, num: 50, spacing: log}
     fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
-    settings: {sampled_periods: 120, dense_periods: 120}
+    settings: {sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200}
     batch: 60
     map: true
   map-literal-kbL:
@@ -179,7 +191,8 @@ studies:
     # A soft linear foundation lets the static load push the beam far into the cubic
     # foundation, whose tangent stiffness ETDRK4 treats explicitly: at omega = 0.5 and
     # kbL = 1 the step-stability check (cvbvs.stability) asks for 998 steps per period.
-    settings: {sampled_periods: 120, dense_periods: 120, steps_per_period: 1024}
+    settings: {sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200, steps_per_period: 1024}
     batch: 60
     map: true
   map-light-beam-fp:
@@ -191,7 +204,8 @@ studies:
     grid: {from: 1.0e-3, to: 1.0, num: 60, spacing: log}
     omegas: {from: 0.5, to: 1200.0, num: 50, spacing: log}
     fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5}
-    settings: {sampled_periods: 120, dense_periods: 120}
+    settings: {sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200}
     batch: 60
     map: true
   # Above omega ~ 100 the maps above are not resolved: a forcing period is short beside the
@@ -207,7 +221,8 @@ studies:
     grid: {from: 1.0e-3, to: 1.0, num: 50, spacing: log}
     omegas: {from: 100.0, to: 600.0, num: 30, spacing: log}
     fixed: {kbN: 1.045475e+12, mu: 5.3e-2, b: 0.25, x0: 0.5}
-    settings: {transient_periods: 2000, sampled_periods: 120, dense_periods: 120}
+    settings: {transient_periods: 2000, sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200}
     batch: 50
     map: true
   map-light-beam-fp-high:
@@ -217,7 +232,8 @@ studies:
     grid: {from: 1.0e-3, to: 1.0, num: 30, spacing: log}
     omegas: {from: 50.0, to: 1200.0, num: 25, spacing: log}
     fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5}
-    settings: {transient_periods: 4000, sampled_periods: 120, dense_periods: 120}
+    settings: {transient_periods: 4000, sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200}
     batch: 30
     map: true
   map-diag-fp:
@@ -227,7 +243,8 @@ studies:
     grid: {from: 1.0e-3, to: 0.3, num: 50, spacing: log}
     omegas: {from: 0.5, to: 200.0, num: 40, spacing: log}
     fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5}
-    settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120}
+    settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200}
     batch: 50
     map: true
   map-diag-f0:
@@ -239,7 +256,8 @@ studies:
     grid: {from: 1.0e-4, to: 1.0, num: 50, spacing: log}
     omegas: {from: 0.5, to: 200.0, num: 40, spacing: log}
     fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
-    settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120}
+    settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200}
     batch: 50
     map: true
   # The third condition, and the first two together: the vehicle's mass with no linear
@@ -254,7 +272,8 @@ studies:
     grid: {from: 1.6e-2, to: 1.6, num: 40, spacing: log}
     omegas: {from: 0.5, to: 5.0, num: 25, spacing: log}
     fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
-    settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120}
+    settings: {transient_periods: 1000, sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200}
     batch: 40
     map: true
   map-light-beam-kbL:
@@ -267,7 +286,8 @@ studies:
     # from omega = 1: at 0.5 and kbL = 1 the stability check asks for 1652 steps per period
     omegas: {from: 1.0, to: 50.0, num: 25, spacing: log}
     fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
-    settings: {sampled_periods: 120, dense_periods: 120, steps_per_period: 1024}
+    settings: {sampled_periods: 120, dense_periods: 120,
+               lyapunov_max_periods: 1200, steps_per_period: 1024}
     batch: 40
     map: true
   cont-kbN:

@@ -26,6 +26,8 @@ from typing import Any
 
 import numpy as np
 
+from .analysis.lyapunov import CONFIDENCE, summary
+
 DISPLACEMENT_UNITS = "1"  # every length is divided by the beam length L (Eq. 5)
 
 #: name -> (long_name, units).  Every variable a cvbvs file carries is described here.
@@ -120,8 +122,30 @@ def point_dataset(result) -> "xarray.Dataset":
     )
     for name in ds.variables:
         ds[name].attrs.update(_attrs(name))
+    if result.settings.lyapunov:
+        growth, lyap = lyapunov_variables("value", [result.log_growth],
+                                          result.settings.to_dict())
+        ds["lyapunov_log_growth"] = ("lyapunov_period", growth[0])
+        for name, (_, values) in lyap.items():
+            ds[name] = ((), values[0])
+        _lyapunov_attributes(ds)
     ds.attrs.update(point_attributes(result))
     return ds
+
+
+def _lyapunov_attributes(ds) -> None:
+    """long_name, units, flags and the interval's level on the Lyapunov variables of ``ds``."""
+    for name in ds.variables:
+        if name.startswith("lyapunov_") and name in STUDY_VARIABLES:
+            long_name, units = STUDY_VARIABLES[name]
+            ds[name].attrs.update(long_name=long_name, units=units)
+    ds["lyapunov_tolerance_met"].attrs.update(flag_values=np.array([-1, 0, 1], dtype=np.int8),
+                                              flag_meanings="no_estimate not_met met")
+    ds["lyapunov_per_period"].attrs["ancillary_variables"] = (
+        "lyapunov_stderr lyapunov_ci_low lyapunov_ci_high lyapunov_periods "
+        "lyapunov_tolerance_met")
+    for bound in ("lyapunov_ci_low", "lyapunov_ci_high"):
+        ds[bound].attrs["confidence_level"] = CONFIDENCE
 
 
 def point_attributes(result) -> dict[str, Any]:
@@ -189,11 +213,22 @@ STUDY_VARIABLES: dict[str, tuple[str, str]] = {
     "omega_tau": ("forcing frequency in tau units", "1"),
     "displacement_min": ("minimum of displacement / L over the dense record", "1"),
     "displacement_max": ("maximum of displacement / L over the dense record", "1"),
-    "lyapunov_log_growth": ("log of the tangent vector's growth over each sampled period "
-                            "(renormalised every period)", "1"),
+    "lyapunov_log_growth": ("log of the tangent vector's growth over each period from the "
+                            "first sampled one on (renormalised every period; NaN after the "
+                            "periods used)", "1"),
+    "lyapunov_period": ("index of the tangent's period from the first sampled one", "1"),
     "lyapunov_per_period": ("largest Lyapunov exponent per forcing period (mean of "
-                            "lyapunov_log_growth)", "1"),
+                            "lyapunov_log_growth over the periods used)", "1"),
     "lyapunov_per_tau": ("largest Lyapunov exponent per unit tau", "1"),
+    "lyapunov_stderr": ("batch-means standard error of lyapunov_per_period (floor(sqrt(N)) "
+                        "periods per batch)", "1"),
+    "lyapunov_ci_low": ("lower bound of the confidence interval of lyapunov_per_period "
+                        "(Student t on the batch means)", "1"),
+    "lyapunov_ci_high": ("upper bound of the confidence interval of lyapunov_per_period "
+                         "(Student t on the batch means)", "1"),
+    "lyapunov_periods": ("forcing periods the Lyapunov estimate averages", "1"),
+    "lyapunov_tolerance_met": ("half-width of the Lyapunov interval within the settings' "
+                               "lyapunov_rtol |lambda| or lyapunov_atol", "1"),
 }
 
 #: Units and long names of the swept parameters (the study coordinate).
@@ -267,13 +302,8 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
         return np.array([meta[key] for _, meta in records], dtype=float)
 
     q_dense = stack("dense", "q")
-    n_periods = records[0][0]["poincare"].shape[0]
-    growth = np.full((len(records), n_periods), np.nan)
-    for i, (arrays, _) in enumerate(records):
-        g = arrays["log_growth"]
-        growth[i, :g.size] = g
-    with np.errstate(all="ignore"):
-        lyap = np.where(np.isfinite(growth).all(axis=1), growth.mean(axis=1), np.nan)
+    growth, lyapunov = lyapunov_variables(parameter, [a["log_growth"] for a, _ in records],
+                                          records[0][1]["settings"])
     ok = np.array([meta["status"] == "ok" for _, meta in records])
     x = np.array(values)
     coeffs = [meta["coefficients"] for _, meta in records]
@@ -303,14 +333,16 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
                 "omega_tau": (parameter, per_value("omega_tau")),
                 "displacement_min": ((parameter, "dof"), np.nanmin(q_dense, axis=1)),
                 "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
-                "lyapunov_log_growth": ((parameter, "period"), growth),
-                "lyapunov_per_period": (parameter, lyap),
-                "lyapunov_per_tau": (parameter, lyap * per_value("omega_tau") / (2 * np.pi)),
+                "lyapunov_log_growth": ((parameter, "lyapunov_period"), growth),
+                **lyapunov,
+                "lyapunov_per_tau": (parameter, lyapunov["lyapunov_per_period"][1]
+                                     * per_value("omega_tau") / (2 * np.pi)),
             },
             coords={
                 parameter: (parameter, x),
                 "dof": ("dof", dof_names(n_max)),
                 "period": ("period", np.arange(records[0][0]["poincare"].shape[0])),
+                "lyapunov_period": ("lyapunov_period", np.arange(growth.shape[1])),
                 "time": ("time", np.arange(q_dense.shape[1])),
                 "poincare_time": ((parameter, "period"),
                                   np.stack([a["poincare_time"] for a, _ in records])),
@@ -330,6 +362,7 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     ds["dense_time"].attrs.update(_attrs("time"))
     ds["status"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
                               flag_meanings="ok unbounded")
+    _lyapunov_attributes(ds)
     first = records[0][1]
     ds.attrs.update({
         "title": f"cvbvs study {study.get('name', '')}: {parameter} sweep",
@@ -346,6 +379,32 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
         **provenance(),
     })
     return ds
+
+
+def lyapunov_variables(parameter: str, log_growths: list, settings: dict[str, Any]
+                       ) -> tuple[np.ndarray, dict]:
+    """The log growths of every value, NaN-padded to the longest, and the per-value estimate,
+    interval, periods used and tolerance flag (:func:`cvbvs.analysis.lyapunov.summary`)."""
+    from .simulate import RunSettings
+
+    run = RunSettings(**settings)
+    longest = max([g.size for g in log_growths] + [1])  # no zero-length dimension
+    growth = np.full((len(log_growths), longest), np.nan)
+    rows = []
+    for i, g in enumerate(log_growths):
+        growth[i, :g.size] = g
+        rows.append(summary(g, run.lyapunov_rtol, run.lyapunov_atol))
+    met = [-1 if r["tolerance_met"] is None else int(r["tolerance_met"]) for r in rows]
+    column = {k: (parameter, np.array([r[k] for r in rows], dtype=float))
+              for k in ("estimate", "stderr", "ci_low", "ci_high")}
+    return growth, {
+        "lyapunov_per_period": column["estimate"],
+        "lyapunov_stderr": column["stderr"],
+        "lyapunov_ci_low": column["ci_low"],
+        "lyapunov_ci_high": column["ci_high"],
+        "lyapunov_periods": (parameter, np.array([r["periods"] for r in rows], dtype=np.int32)),
+        "lyapunov_tolerance_met": (parameter, np.array(met, dtype=np.int8)),
+    }
 
 
 def _modes_at(coeffs: dict[str, Any], where: str, n_max: int) -> np.ndarray:

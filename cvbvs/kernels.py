@@ -194,7 +194,10 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
             k = (s - dense_start) // dense_stride
             if k < n_d:
                 dense[k, :] = z
-        if with_tangent and s > renorm_start and (s - renorm_start) % renorm_stride == 0:
+        # s > step0: a chained call's first step is the previous call's last, renormalised
+        # there already (again here, it would overwrite that log growth with log 1 = 0)
+        if (with_tangent and s > renorm_start and s > step0
+                and (s - renorm_start) % renorm_stride == 0):
             k = (s - renorm_start) // renorm_stride - 1
             norm = np.sqrt(np.sum(tangent * tangent))
             if k < n_growth:

@@ -33,6 +33,11 @@ def write_point_npz(result, path: str | os.PathLike, spec: str = "") -> Path:
         "spec": spec,
         "continued_from": result.continued_from,
     }
+    if result.settings.lyapunov:
+        from .analysis.lyapunov import summary
+
+        meta["lyapunov"] = summary(result.log_growth, result.settings.lyapunov_rtol,
+                                   result.settings.lyapunov_atol)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
         with open(tmp, "wb") as fh:

@@ -39,6 +39,13 @@ class RunSettings:
     poincare_phase: float = 0.0  #: forcing phase of the samples, in periods, [0, 1)
     bound: float = 1.0  #: |displacement|/L beyond which the motion is called unbounded
     lyapunov: bool = False  #: also advance a tangent vector over the sampled periods
+    #: go on advancing the tangent (after the sampled periods, which stay the record) until
+    #: the 95 % interval of lambda per period has a half-width <= max(lyapunov_rtol |lambda|,
+    #: lyapunov_atol), or lyapunov_max_periods periods in all (None: the sampled periods,
+    #: no extension); see cvbvs.analysis.lyapunov.extend_until_precise
+    lyapunov_rtol: float = 0.05
+    lyapunov_atol: float = 0.01  #: per forcing period: the floor for lambda near 0
+    lyapunov_max_periods: int | None = None
 
     def __post_init__(self):
         def bad(name, why):
@@ -68,10 +75,27 @@ class RunSettings:
             bad("bound", "must be > 0")
         if not isinstance(self.lyapunov, bool):
             bad("lyapunov", "must be true or false")
+        for name in ("lyapunov_rtol", "lyapunov_atol"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v < np.inf:
+                bad(name, "must be a number >= 0")
+        if self.lyapunov_rtol == 0 and self.lyapunov_atol == 0:
+            bad("lyapunov_atol", "must be > 0 when lyapunov_rtol is 0 (no tolerance to meet)")
+        v = self.lyapunov_max_periods
+        if v is not None and (isinstance(v, bool) or not isinstance(v, int)
+                              or v < self.sampled_periods):
+            bad("lyapunov_max_periods", f"must be an integer >= sampled_periods="
+                                        f"{self.sampled_periods} or None")
 
     @property
     def n_dense_periods(self) -> int:
         return self.sampled_periods if self.dense_periods is None else self.dense_periods
+
+    @property
+    def n_lyapunov_max(self) -> int:
+        """The budget of tangent periods (the sampled ones at least)."""
+        return self.sampled_periods if self.lyapunov_max_periods is None \
+            else self.lyapunov_max_periods
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -101,7 +125,8 @@ class Result:
     wall_time: float  #: seconds spent in the kernel
     steps: int  #: integration steps taken
     overrides: dict = field(default_factory=dict)
-    #: log of the tangent vector's growth over each sampled period (settings.lyapunov)
+    #: log of the tangent vector's growth over each period from the first sampled one on
+    #: (settings.lyapunov): the sampled periods, then as many more as the tolerance needed
     log_growth: np.ndarray = field(default_factory=lambda: np.zeros(0))
     #: overrides of the point whose final state this run started from (None: a fresh start)
     continued_from: dict | None = None
@@ -111,6 +136,18 @@ class Result:
         """Largest Lyapunov exponent per forcing period (NaN unless settings.lyapunov)."""
         g = self.log_growth
         return float(np.mean(g)) if g.size and np.isfinite(g).all() else float("nan")
+
+    @property
+    def lyapunov_interval(self):
+        """The batch-means :class:`~cvbvs.analysis.lyapunov.Interval` of lambda per period."""
+        from .analysis.lyapunov import batch_means
+
+        return batch_means(self.log_growth)
+
+    @property
+    def lyapunov_tolerance_met(self) -> bool:
+        return self.lyapunov_interval.meets(self.settings.lyapunov_rtol,
+                                            self.settings.lyapunov_atol)
 
     @property
     def lyapunov_per_tau(self) -> float:
@@ -200,7 +237,7 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
         # to the leading Lyapunov vector works)
         tangent = np.random.default_rng(20161025).standard_normal(z.size)
         tangent /= np.linalg.norm(tangent)
-        log_growth = np.full(n_samp, np.nan)
+        log_growth = np.full(settings.n_lyapunov_max, np.nan)
     else:
         tangent, log_growth = np.zeros(0), np.zeros(0)
 
@@ -218,6 +255,12 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
             break
         if progress is not None:
             progress(hi / total)
+    final_state = z.copy()  # the end of the sampled periods, whatever the tangent does next
+    if settings.lyapunov and info[0] == STATUS_OK and settings.n_lyapunov_max > n_samp:
+        log_growth = _extend_tangent(z, total, h, tau0, system, stepper, args, settings,
+                                     tangent, log_growth, poincare_start)
+    elif settings.lyapunov and info[0] != STATUS_OK:
+        log_growth = log_growth[:n_samp]
     wall = time.perf_counter() - t_start
 
     poincare_time = tau0 + (n_trans + np.arange(n_samp)) * T
@@ -227,7 +270,37 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
         status="ok" if info[0] == STATUS_OK else "unbounded",
         stopped_at_period=None if info[0] == STATUS_OK else info[1] / spp,
         poincare=poincare, dense=dense, poincare_time=poincare_time, dense_time=dense_time,
-        final_state=z, wall_time=wall, steps=int(info[1]), overrides=dict(overrides or {}),
+        final_state=final_state, wall_time=wall, steps=int(info[1]), overrides=dict(overrides or {}),
         log_growth=log_growth,
     )
 
+
+
+def _extend_tangent(z, step, h, tau0, system, stepper, args, settings, tangent, log_growth,
+                    poincare_start) -> np.ndarray:
+    """Advance state and tangent beyond the sampled periods until lambda's interval meets the
+    settings' tolerance or budget; returns the log growths used.  The Poincare and dense
+    arrays given to the kernel are empty: the record stays the sampled periods."""
+    from .analysis.lyapunov import extend_until_precise
+
+    spp = settings.steps_per_period
+    n_samp = settings.sampled_periods
+    empty = np.zeros((0, z.size))
+    info = np.zeros(2, dtype=np.int64)
+    done = {"periods": n_samp, "step": step}
+
+    def more(k: int) -> np.ndarray:
+        lo, hi = done["step"], done["step"] + k * spp
+        integrate_steps(z, int(lo), int(hi), h, tau0, system.omega_tau,
+                        METHODS.index(settings.method), stepper.lin, *args, poincare_start,
+                        spp, empty, poincare_start, spp, empty, float(settings.bound), info,
+                        tangent, poincare_start, spp, log_growth)
+        first = done["periods"]
+        done.update(periods=first + k, step=hi)
+        # an unbounded stop leaves the periods not reached NaN, which end the run
+        return log_growth[first:first + k]
+
+    used, _, _ = extend_until_precise(log_growth[:n_samp], more, rtol=settings.lyapunov_rtol,
+                                      atol=settings.lyapunov_atol,
+                                      max_n=settings.n_lyapunov_max)
+    return used.copy()

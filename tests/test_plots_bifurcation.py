@@ -2,6 +2,7 @@
 the attributes, motion types get their colours, unbounded values are marked."""
 
 import numpy as np
+import pytest
 from matplotlib.colors import to_rgba
 from test_plots_data import draw, flat, period2_points, synthetic_study
 
@@ -125,3 +126,23 @@ def test_optional_lyapunov_panel():
     line = [ln for ln in fig.axes[2].lines if ln.get_gid() == "lyapunov"][0]
     np.testing.assert_array_equal(line.get_ydata(), lam)
     assert flat(fig.axes[2].get_ylabel()) == "largest Lyapunov exponent per forcing period"
+
+
+def test_lyapunov_panel_shows_the_interval():
+    from cvbvs.dataset import STUDY_VARIABLES
+
+    ds = synthetic_study()
+    lam = np.array([-0.2, -0.1, 0.3, 0.5, -0.4, 0.1])
+    half = np.array([0.01, 0.02, 0.4, 0.05, 0.01, 0.02])  # the third interval reaches 0
+    for name, values in (("lyapunov_per_period", lam), ("lyapunov_ci_low", lam - half),
+                         ("lyapunov_ci_high", lam + half)):
+        ds[name] = ("kbN", values)
+        ds[name].attrs.update(long_name=STUDY_VARIABLES[name][0], units="1")
+    ax = bifurcation(ds, lyapunov=True).axes[2]
+    band = [c for c in ax.collections if c.get_gid() == "lyapunov_interval"][0]
+    vertices = band.get_paths()[0].vertices
+    assert vertices[:, 1].min() == pytest.approx((lam - half).min())
+    assert vertices[:, 1].max() == pytest.approx((lam + half).max())
+    # chaos colour only where the interval excludes zero: 0.5 and 0.1, not 0.3
+    marked = [ln for ln in ax.lines if ln.get_gid() != "lyapunov" and ln.get_marker() == "o"]
+    np.testing.assert_array_equal(marked[0].get_ydata(), [0.5, 0.1])

@@ -7,6 +7,7 @@ settings:
   dense_per_period: 16
   dense_periods: 12
   lyapunov: true
+  lyapunov_max_periods: 96   # exercises the adaptive Lyapunov run
 studies:
   kbN:
     profile: literal

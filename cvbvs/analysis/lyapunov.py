@@ -119,6 +119,18 @@ def batch_means(values, confidence: float = CONFIDENCE) -> Interval:
     return Interval(mean, se, mean - half, mean + half, n, a, b, confidence)
 
 
+def summary(log_growth, rtol: float, atol: float) -> dict[str, Any]:
+    """What a point file and a study dataset record of one value's per-period log growths:
+    the periods used, the estimate (their mean) with its stderr and interval, and whether the
+    tolerance was met (None: no estimate)."""
+    g = np.asarray(log_growth, dtype=float).reshape(-1)
+    iv = batch_means(g)
+    known = bool(np.isfinite(iv.estimate))
+    return {"periods": int(g.size), "estimate": iv.estimate, "stderr": iv.stderr,
+            "ci_low": iv.low, "ci_high": iv.high, "confidence": iv.confidence,
+            "tolerance_met": iv.meets(rtol, atol) if known else None}
+
+
 def extend_until_precise(log_growth, more: Callable[[int], np.ndarray], *, rtol: float,
                          atol: float, max_n: int, confidence: float = CONFIDENCE
                          ) -> tuple[np.ndarray, Interval, bool]:

@@ -15,14 +15,16 @@ Per value i:
   displacement and velocity of ``dofs`` (default: every coordinate), scaled by the range of
   the dense record of the same columns, with the integration status and, when available, the
   largest Lyapunov exponent per forcing period (argument ``lyapunov``, else a variable
-  ``lyapunov_per_period`` of the study dataset, else none);
+  ``lyapunov_per_period`` of the study dataset, with its interval ``lyapunov_ci_low`` /
+  ``lyapunov_ci_high`` when the dataset has them, else none);
 * frequency components (:func:`cvbvs.analysis.spectrum.frequency_components`) of the dense
   displacement record of ``component_dof`` (default yb1, the coordinate of the paper's 3-D
   spectra), at ``dense_per_period`` samples per period (the dataset's ``settings``);
-* when the study dataset holds ``lyapunov_log_growth`` (param, period) -- the CVBVS kernel's log
-  growth of the tangent vector over each sampled period -- the convergence diagnostic of
-  :func:`cvbvs.analysis.lyapunov.from_log_growth` (drift over the last half, batch-mean
-  standard error).
+* when the study dataset holds ``lyapunov_log_growth`` (param, lyapunov_period) -- the CVBVS
+  kernel's log growth of the tangent vector over each period used (``lyapunov_periods``) --
+  the convergence diagnostic of :func:`cvbvs.analysis.lyapunov.from_log_growth` (drift over
+  the last half).  The standard error and interval are the study dataset's own
+  (:func:`cvbvs.dataset.lyapunov_variables`).
 """
 
 from __future__ import annotations
@@ -67,8 +69,6 @@ ANALYSIS_VARIABLES: dict[str, tuple[str, str]] = {
                         "classification", "1"),
     "lyapunov_drift": ("max - min of the running Lyapunov estimate over the last half of the "
                        "sampled periods, per forcing period", "1"),
-    "lyapunov_stderr": ("standard error of the Lyapunov exponent from 10 batch means, per "
-                        "forcing period", "1"),
     "lyapunov_converged": ("Lyapunov drift below 0.01 + 0.05 |lambda| per period (1) or not "
                            "(0); -1: no estimate", "1"),
 }
@@ -103,18 +103,20 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
     status = ds["status"].values
 
     growth = ds[GROWTH_VARIABLE].values if GROWTH_VARIABLE in ds else None
+    used = (ds["lyapunov_periods"].values if "lyapunov_periods" in ds
+            else np.full(n, 0 if growth is None else growth.shape[1]))
+    interval = (np.c_[ds["lyapunov_ci_low"].values, ds["lyapunov_ci_high"].values]
+                if from_dataset and "lyapunov_ci_low" in ds else np.full((n, 2), np.nan))
 
     out = {k: [] for k in ANALYSIS_VARIABLES}
     for i in range(n):
-        g = growth[i] if growth is not None else np.zeros(0)
+        g = growth[i, :used[i]] if growth is not None else np.zeros(0)
         if g.size >= 2 and np.all(np.isfinite(g)):
             lr = from_log_growth(g, 1.0)  # one renormalisation per forcing period
             out["lyapunov_drift"].append(lr.drift)
-            out["lyapunov_stderr"].append(lr.stderr)
             out["lyapunov_converged"].append(int(lr.converged))
         else:
             out["lyapunov_drift"].append(np.nan)
-            out["lyapunov_stderr"].append(np.nan)
             out["lyapunov_converged"].append(-1)
         rec = comp[i]
         spec = None
@@ -122,7 +124,8 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
             spec = frequency_components(rec, s, **spec_opts)
         c = classify(np.concatenate([pd_[i], pv_[i]], axis=1),
                      dense=np.concatenate([dd_[i], dv_[i]], axis=1), status=int(status[i]),
-                     lyapunov=None if np.isnan(lyap[i]) else lyap[i], spectrum=spec,
+                     lyapunov=None if np.isnan(lyap[i]) else lyap[i],
+                     lyapunov_interval=tuple(interval[i]), spectrum=spec,
                      **cls_opts)
         out["motion"].append(c.code)
         out["motion_label"].append(c.motion)

@@ -149,14 +149,21 @@ LYAPUNOV = "lyapunov_per_period"
 
 
 def draw_lyapunov(ax, ds) -> None:
-    """The largest Lyapunov exponent against the parameter, a zero line, positive values
-    in the chaos colour."""
+    """The largest Lyapunov exponent against the parameter with its confidence interval as a
+    band (when the dataset has ``lyapunov_ci_low`` / ``_high``), a zero line, and in the chaos
+    colour the values that are positive with an interval that excludes zero."""
     p = st.parameter_name(ds)
     x = ds[p].values.astype(float)
     lam = ds[LYAPUNOV].values.astype(float)
+    pos = lam > 0
+    if "lyapunov_ci_low" in ds.variables:
+        low = ds["lyapunov_ci_low"].values.astype(float)
+        band = ax.fill_between(x, low, ds["lyapunov_ci_high"].values.astype(float),
+                               color="0.6", alpha=0.5, lw=0)
+        band.set_gid("lyapunov_interval")
+        pos = pos & ~(low <= 0)  # NaN bounds (no interval) leave the estimate alone
     line, = ax.plot(x, lam, "-", color="0.3", lw=0.6)
     line.set_gid("lyapunov")
-    pos = lam > 0
     ax.plot(x[pos], lam[pos], "o", ms=2, color=st.motion_colour("chaotic"), ls="none")
     ax.axhline(0.0, color="0.5", lw=0.5, ls="--")
     text = st.label(ds, LYAPUNOV, short=True, wrap=None)

@@ -52,7 +52,8 @@ SECTION_TITLES = {"abstract": "Abstract", "3.1": "Section 3.1: convergence",
                   "3.4": "Section 3.4: fp", "3.5": "Section 3.5: Δx", "4": "Conclusions"}
 #: Variables the fragments read; the big Poincare and dense records are not loaded.
 KEEP_VARIABLES = ("motion", "motion_label", "motion_kind", "lyapunov_per_period",
-                  "lyapunov_converged", "main_components", "status", "displacement_max",
+                  "lyapunov_converged", "lyapunov_ci_low", "lyapunov_ci_high",
+                  "lyapunov_tolerance_met", "main_components", "status", "displacement_max",
                   "displacement_min", "yb_midspan", "yb_vehicle", "yb_exciter", "omega_tau",
                   "classification_reason")
 
@@ -310,9 +311,12 @@ def lyapunov_stats(ds) -> dict[str, float]:
         return {}
     conv = (np.asarray(ds["lyapunov_converged"].values) == 1).sum() \
         if "lyapunov_converged" in ds else None
+    met = (np.asarray(ds["lyapunov_tolerance_met"].values) == 1).sum() \
+        if "lyapunov_tolerance_met" in ds else None
     return {"min": float(fin.min()), "median": float(np.median(fin)), "max": float(fin.max()),
             "positive": int((fin > 0).sum()), "n": int(fin.size),
-            "converged": None if conv is None else int(conv)}
+            "converged": None if conv is None else int(conv),
+            "tolerance_met": None if met is None else int(met)}
 
 
 def amplitude(ds, var: str) -> np.ndarray:
@@ -777,11 +781,23 @@ def lyapunov_md(studies: list[StudyData]) -> str:
             if not st:
                 rows.append([f"`{s.name}`", num(w), "–", "–", "–", "–", "–"])
                 continue
-            conv = "–" if st["converged"] is None else f"{st['converged']} of {st['n']}"
+            conv, met = ("–" if st[k] is None else f"{st[k]} of {st['n']}"
+                         for k in ("converged", "tolerance_met"))
             rows.append([f"`{s.name}`", num(w), num(st["min"], 3), num(st["median"], 3),
-                         num(st["max"], 3), f"{st['positive']} of {st['n']}", conv])
-    return table(["study", "ω", "min λ₁", "median λ₁", "max λ₁", "λ₁ > 0", "converged"],
-                 rows, "lrrrrrr")
+                         num(st["max"], 3), f"{st['positive']} of {st['n']}", conv, met])
+    return table(["study", "ω", "min λ₁", "median λ₁", "max λ₁", "λ₁ > 0", "converged",
+                  "interval within tolerance"], rows, "lrrrrrrr")
+
+
+def lyapunov_texts(ds, n: int) -> list[str]:
+    """λ₁ per value with its confidence interval, "−0.421 [−0.553, −0.288]"."""
+    def column(name):
+        return (np.asarray(ds[name].values, float) if name in ds else np.full(n, np.nan))
+
+    lam, low, high = (column(k) for k in ("lyapunov_per_period", "lyapunov_ci_low",
+                                          "lyapunov_ci_high"))
+    return [num(v, 3) + (f" [{num(a, 3)}, {num(b, 3)}]" if np.isfinite(a) else "")
+            for v, a, b in zip(lam, low, high)]
 
 
 def examples_md(s: StudyData, data: BookData) -> str:
@@ -798,8 +814,7 @@ def examples_md(s: StudyData, data: BookData) -> str:
     for w, ds in s.datasets.items():
         x = coordinate_values(ds, s.parameter)
         labels = motion_labels(ds)
-        lam = (np.asarray(ds["lyapunov_per_period"].values, float)
-               if "lyapunov_per_period" in ds else np.full(x.size, np.nan))
+        lam = lyapunov_texts(ds, x.size)
         comps = ([str(c) for c in ds["main_components"].values]
                  if "main_components" in ds else [""] * x.size)
         for i, v in enumerate(x):
@@ -807,7 +822,7 @@ def examples_md(s: StudyData, data: BookData) -> str:
             fig, paper = claimed[match[0]] if match else ("", "")
             fig_txt = figure_ref(fig) if fig in data.figures else (f"`{fig}`" if fig else "")
             rows.append([num(w), scaled(v, scale_of(s.parameter)) + unit_note(s.parameter),
-                         esc(paper) or "–", nb(labels[i]), num(lam[i], 3),
+                         esc(paper) or "–", nb(labels[i]), lam[i],
                          esc(comps[i]) or "–", fig_txt])
     return table(["ω", SYMBOLS.get(s.parameter, s.parameter), "the paper says", "ours",
                   "λ₁ per period", "main components", "figure"], rows, "rrllrll")

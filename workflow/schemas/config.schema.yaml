@@ -63,6 +63,9 @@ $defs:
       poincare_phase: {type: number, minimum: 0, exclusiveMaximum: 1}
       bound: {type: number, exclusiveMinimum: 0}
       lyapunov: {type: boolean}
+      lyapunov_rtol: {type: number, minimum: 0}
+      lyapunov_atol: {type: number, minimum: 0}
+      lyapunov_max_periods: {type: [integer, "null"], minimum: 1}
   study:
     type: object
     additionalProperties: false
