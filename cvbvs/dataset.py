@@ -363,6 +363,8 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     ds["status"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
                               flag_meanings="ok unbounded")
     _lyapunov_attributes(ds)
+    # padded to the longest run (up to lyapunov_max_periods): mostly NaN, which compresses
+    ds["lyapunov_log_growth"].encoding.update(zlib=True, complevel=4)
     first = records[0][1]
     ds.attrs.update({
         "title": f"cvbvs study {study.get('name', '')}: {parameter} sweep",

@@ -160,6 +160,12 @@ def test_duffing_sequence(duffing_runs, gamma, expected):
     lam = run.lyapunov.per_period
     with_lyap = classify(run.poincare, dense=run.dense, lyapunov=lam, spectrum=spec)
     without = classify(run.poincare, dense=run.dense, spectrum=spec)
+    T = run.lyapunov.period
+    interval = (run.lyapunov.ci_low * T, run.lyapunov.ci_high * T)
+    with_interval = classify(run.poincare, dense=run.dense, lyapunov=lam,
+                             lyapunov_interval=interval, spectrum=spec)
+    assert with_interval.motion == expected, with_interval.reason
+    assert interval[0] > 0 or interval[1] < 0  # 600 periods resolve the sign
     assert with_lyap.motion == expected, with_lyap.reason
     assert without.motion == expected, without.reason
     if expected == "chaotic":

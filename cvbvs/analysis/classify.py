@@ -138,6 +138,7 @@ class Classification:
     spectrum_broadband: float  #: continuous fraction of the dense spectrum (NaN: not given)
     spectrum_label: str
     lyapunov: float  #: largest exponent per forcing period (NaN: not given)
+    lyapunov_interval: list  #: its confidence interval [low, high] (NaN: not given)
     n_samples: int
     reason: str
     thresholds: dict = field(default_factory=dict)
@@ -219,13 +220,14 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
     x = x[:, keep]
     n = x.shape[0]
     lam = np.nan if lyapunov is None else float(lyapunov)
-    low, high = (np.nan, np.nan) if lyapunov_interval is None else map(float, lyapunov_interval)
+    low, high = (np.nan, np.nan) if lyapunov_interval is None else \
+        (float(v) for v in lyapunov_interval)
     sign_known = not (np.isfinite(low) and np.isfinite(high)) or low > 0 or high < 0
     positive = lam > o["lyap_chaos"] and sign_known  # a chaotic exponent that counts
     spec_bb = np.nan if spectrum is None else float(spectrum.continuous_fraction)
     spec_label = "" if spectrum is None else spectrum.label()
     base = dict(tolerance=o["rtol"], spectrum_broadband=spec_bb, spectrum_label=spec_label,
-                lyapunov=lam, n_samples=n, thresholds=o)
+                lyapunov=lam, lyapunov_interval=[low, high], n_samples=n, thresholds=o)
 
     def result(motion, kind, reason, period=0, res=np.nan, best=0, residuals=(), half=np.nan,
                quarters=(), pbb=np.nan):

@@ -1288,14 +1288,16 @@ def substitutions(data: BookData) -> dict[str, str]:
     refrec = data.reference_study() or {}
     st = refrec.get("settings", {})
     for k in ("transient_periods", "sampled_periods", "steps_per_period", "dense_per_period",
-              "dense_periods"):
+              "dense_periods", "lyapunov_rtol", "lyapunov_atol", "lyapunov_max_periods"):
         sub[f"set_{k}"] = str(st.get(k, "default"))
     sub["n_options"] = str(len(OPTIONS))
     from ..analysis.classify import DEFAULTS as CLASSIFY
+    from ..analysis.lyapunov import CONFIDENCE as LYAPUNOV_CONFIDENCE
 
     sub["cls_max_period"] = str(CLASSIFY["max_period"])
     sub["cls_rtol"] = num(CLASSIFY["rtol"])
     sub["cls_lyap_chaos"] = num(CLASSIFY["lyap_chaos"])
+    sub["lyap_confidence"] = num(100 * LYAPUNOV_CONFIDENCE)
     commits = {ds.attrs.get("git_commit", "") for s in data.studies.values()
                for ds in s.datasets.values()}
     sub["git_commit"] = ", ".join(sorted(c[:12] + ("-dirty" if c.endswith("-dirty") else "")
