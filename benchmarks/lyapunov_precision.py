@@ -24,6 +24,11 @@ from cvbvs.studies import load_studies
 
 CONFIG = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
 PAPER = ("kbN", "mu", "fp", "dx")
+#: the 7 of the paper's 1 593 values whose 200-period interval misses 5 % (measured on the
+#: reference run): periodic orbits with complex multipliers, whose per-period growth oscillates
+SLOW = [("kbN", 3.15, 1.1191e12), ("kbN", 3.15, 1.8848e12), ("dx", 2.98, -0.05),
+        ("dx", 2.98, 0.05), ("dx", 2.98, 0.35833333333333334), ("fp", 3.15, 0.05638184),
+        ("fp", 3.15, 0.0568026)]
 DIAGNOSTIC = dict(kbN=1.03075e12, fp=0.03167, omega=1.95, b=0.25, x0=0.5)
 
 
@@ -57,6 +62,19 @@ def main() -> None:
     print(f"RESULT case=paper_sample values={n} kernel_plain_s={t_plain:.2f} "
           f"kernel_adaptive_s={t_adapt:.2f} ratio={t_adapt / t_plain:.3f} "
           f"tolerance_met={met} periods_median={int(np.median(periods))} "
+          f"periods_max={max(periods)}")
+
+    t_plain = t_adapt = 0.0
+    periods = []
+    for name, omega, value in SLOW:
+        study = studies[name]
+        point = next(p for p in study.points(omega) if np.isclose(p.value, value, rtol=1e-9))
+        plain, adaptive = pair(study.profile, study.settings, point.overrides)
+        t_plain += plain.wall_time
+        t_adapt += adaptive.wall_time
+        periods.append(adaptive.log_growth.size)
+    print(f"RESULT case=paper_slow values={len(SLOW)} kernel_plain_s={t_plain:.2f} "
+          f"kernel_adaptive_s={t_adapt:.2f} ratio={t_adapt / t_plain:.3f} "
           f"periods_max={max(periods)}")
 
     settings = {**config["settings"], **config["studies"]["diag-kbN"]["settings"]}

@@ -75,3 +75,16 @@ def test_a_positive_exponent_whose_interval_includes_zero_decides_nothing():
     # NaN bounds: no interval known, the estimate alone decides as before
     assert classify(cloud, lyapunov=0.3,
                     lyapunov_interval=(np.nan, np.nan)).motion == "chaotic"
+
+
+def test_forcing_frequencies_must_be_a_count():
+    with pytest.raises(ValueError, match="forcing_frequencies: must be an integer >= 1"):
+        classify(np.zeros((N, 2)), forcing_frequencies=0)
+
+
+def test_several_forcings_chaos_and_contradictions():
+    cloud = np.random.default_rng(4).standard_normal((N, 2))
+    assert classify(cloud, lyapunov=0.5, forcing_frequencies=2).motion == "chaotic"
+    assert classify(cloud, forcing_frequencies=2).motion == "chaotic"  # broadband, no lambda
+    c = classify(cloud, lyapunov=-0.5, forcing_frequencies=2)  # attracting yet broadband
+    assert c.motion == "undecided" and "broadband" in c.reason

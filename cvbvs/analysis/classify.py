@@ -214,6 +214,10 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
     unknown = set(options) - set(DEFAULTS)
     if unknown:
         raise TypeError(f"unknown options {sorted(unknown)}")
+    if isinstance(forcing_frequencies, bool) or not isinstance(forcing_frequencies, int) \
+            or forcing_frequencies < 1:
+        raise ValueError(f"forcing_frequencies: must be an integer >= 1, got "
+                         f"{forcing_frequencies!r}")
     o = {**DEFAULTS, **options}
     x = _as_2d(poincare)
     keep = ~np.all(np.isnan(x), axis=0)
@@ -311,12 +315,12 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
         return result("undecided", "undecided", f"lambda = {lam:.3g} per period > "
                       f"{o['lyap_chaos']:g} but its interval [{low:.3g}, {high:.3g}] includes 0: "
                       f"sign of lambda not resolved; {how}", **common)
+    if positive:
+        return result("chaotic", "chaotic", f"lambda = {lam:.3g} per period > "
+                      f"{o['lyap_chaos']:g}; {how}", **common)
     if forcing_frequencies > 1:
         return _several_forcings(xs, lam, broadband, how, o, result, common)
     if np.isfinite(lam):
-        if positive:
-            return result("chaotic", "chaotic", f"lambda = {lam:.3g} per period > "
-                          f"{o['lyap_chaos']:g}; {how}", **common)
         if abs(lam) <= o["lyap_zero"] and not broadband:
             return result("quasi-periodic", "quasi-periodic", f"lambda = {lam:.3g} ~ 0 and "
                           f"discrete spectrum ({how})", **common)
@@ -334,10 +338,8 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
 
 
 def _several_forcings(xs, lam, broadband, how, o, result, common) -> Classification:
-    """Item 4 when more than one frequency forces the system (module docstring)."""
-    if lam > o["lyap_chaos"]:
-        return result("chaotic", "chaotic", f"lambda = {lam:.3g} per period > "
-                      f"{o['lyap_chaos']:g}; {how}", **common)
+    """Item 4 when more than one frequency forces the system and lambda is not chaotic
+    (module docstring)."""
     residuals = [residual(xs, k) for k in range(1, xs.shape[0] // 2 + 1)]
     for k in range(o["max_period"] + 1, len(residuals) + 1):
         r = residuals[k - 1]
