@@ -138,7 +138,7 @@ def test_evidence_is_serialisable():
 # x'' + 0.3 x' - x + x^3 = gamma cos(1.2 t): gamma = 0.20 period-1, 0.28 period-2, 0.29
 # period-4, 0.37 period-5, 0.50 chaos, 0.65 period-2 (Jordan & Smith, "Nonlinear Ordinary
 # Differential Equations", 4th ed. 2007, Ch. 13; the figures of the Wikipedia article "Duffing
-# equation").  Verified with our own integration before asserting (cvbvs.analysis.systems).
+# equation").  Verified with our own integration before asserting (tests/systems.py).
 
 DUFFING = [(0.20, "period-1"), (0.28, "period-2"), (0.29, "period-4"), (0.37, "period-5"),
            (0.50, "chaotic"), (0.65, "period-2")]
@@ -160,6 +160,12 @@ def test_duffing_sequence(duffing_runs, gamma, expected):
     lam = run.lyapunov.per_period
     with_lyap = classify(run.poincare, dense=run.dense, lyapunov=lam, spectrum=spec)
     without = classify(run.poincare, dense=run.dense, spectrum=spec)
+    T = run.lyapunov.period
+    interval = (run.lyapunov.ci_low * T, run.lyapunov.ci_high * T)
+    with_interval = classify(run.poincare, dense=run.dense, lyapunov=lam,
+                             lyapunov_interval=interval, spectrum=spec)
+    assert with_interval.motion == expected, with_interval.reason
+    assert interval[0] > 0 or interval[1] < 0  # 600 periods resolve the sign
     assert with_lyap.motion == expected, with_lyap.reason
     assert without.motion == expected, without.reason
     if expected == "chaotic":

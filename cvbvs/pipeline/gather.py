@@ -8,7 +8,8 @@ from typing import Any
 
 import numpy as np
 
-from .dataset import PARAMETERS, STUDY_VARIABLES, VARIABLES, _attrs, dof_names, provenance
+from .dataset import (PARAMETERS, STUDY_VARIABLES, VARIABLES, _attrs, _lyapunov_attributes,
+                      dof_names, lyapunov_variables, provenance)
 
 
 def read_study_points(paths: list, study: dict[str, Any]) -> list:
@@ -68,13 +69,8 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
         return np.array([meta[key] for _, meta in records], dtype=float)
 
     q_dense = stack("dense", "q")
-    n_periods = records[0][0]["poincare"].shape[0]
-    growth = np.full((len(records), n_periods), np.nan)
-    for i, (arrays, _) in enumerate(records):
-        g = arrays["log_growth"]
-        growth[i, :g.size] = g
-    with np.errstate(all="ignore"):
-        lyap = np.where(np.isfinite(growth).all(axis=1), growth.mean(axis=1), np.nan)
+    growth, lyapunov = lyapunov_variables(parameter, [a["log_growth"] for a, _ in records],
+                                          records[0][1]["settings"])
     ok = np.array([meta["status"] == "ok" for _, meta in records])
     x = np.array(values)
     coeffs = [meta["coefficients"] for _, meta in records]
@@ -104,14 +100,16 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
                 "omega_tau": (parameter, per_value("omega_tau")),
                 "displacement_min": ((parameter, "dof"), np.nanmin(q_dense, axis=1)),
                 "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
-                "lyapunov_log_growth": ((parameter, "period"), growth),
-                "lyapunov_per_period": (parameter, lyap),
-                "lyapunov_per_tau": (parameter, lyap * per_value("omega_tau") / (2 * np.pi)),
+                "lyapunov_log_growth": ((parameter, "lyapunov_period"), growth),
+                **lyapunov,
+                "lyapunov_per_tau": (parameter, lyapunov["lyapunov_per_period"][1]
+                                     * per_value("omega_tau") / (2 * np.pi)),
             },
             coords={
                 parameter: (parameter, x),
                 "dof": ("dof", dof_names(n_max)),
                 "period": ("period", np.arange(records[0][0]["poincare"].shape[0])),
+                "lyapunov_period": ("lyapunov_period", np.arange(growth.shape[1])),
                 "time": ("time", np.arange(q_dense.shape[1])),
                 "poincare_time": ((parameter, "period"),
                                   np.stack([a["poincare_time"] for a, _ in records])),
@@ -131,6 +129,9 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     ds["dense_time"].attrs.update(_attrs("time"))
     ds["status"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
                               flag_meanings="ok unbounded")
+    _lyapunov_attributes(ds)
+    # padded to the longest run (up to lyapunov_max_periods): mostly NaN, which compresses
+    ds["lyapunov_log_growth"].encoding.update(zlib=True, complevel=4)
     first = records[0][1]
     ds.attrs.update({
         "title": f"cvbvs study {study.get('name', '')}: {parameter} sweep",

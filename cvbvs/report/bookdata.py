@@ -26,7 +26,8 @@ from ..pipeline.paths import format_number
 
 #: Variables the fragments read; the big Poincare and dense records are not loaded.
 KEEP_VARIABLES = ("motion", "motion_label", "motion_kind", "lyapunov_per_period",
-                  "lyapunov_converged", "main_components", "status", "displacement_max",
+                  "lyapunov_converged", "lyapunov_ci_low", "lyapunov_ci_high",
+                  "lyapunov_tolerance_met", "main_components", "status", "displacement_max",
                   "displacement_min", "yb_midspan", "yb_vehicle", "yb_exciter", "omega_tau",
                   "classification_reason")
 
@@ -225,9 +226,12 @@ def lyapunov_stats(ds) -> dict[str, float]:
         return {}
     conv = (np.asarray(ds["lyapunov_converged"].values) == 1).sum() \
         if "lyapunov_converged" in ds else None
+    met = (np.asarray(ds["lyapunov_tolerance_met"].values) == 1).sum() \
+        if "lyapunov_tolerance_met" in ds else None
     return {"min": float(fin.min()), "median": float(np.median(fin)), "max": float(fin.max()),
             "positive": int((fin > 0).sum()), "n": int(fin.size),
-            "converged": None if conv is None else int(conv)}
+            "converged": None if conv is None else int(conv),
+            "tolerance_met": None if met is None else int(met)}
 
 
 def amplitude(ds, var: str) -> np.ndarray:

@@ -67,11 +67,23 @@ def lyapunov_md(studies: list[StudyData]) -> str:
             if not st:
                 rows.append([f"`{s.name}`", num(w), "–", "–", "–", "–", "–"])
                 continue
-            conv = "–" if st["converged"] is None else f"{st['converged']} of {st['n']}"
+            conv, met = ("–" if st[k] is None else f"{st[k]} of {st['n']}"
+                         for k in ("converged", "tolerance_met"))
             rows.append([f"`{s.name}`", num(w), num(st["min"], 3), num(st["median"], 3),
-                         num(st["max"], 3), f"{st['positive']} of {st['n']}", conv])
-    return table(["study", "ω", "min λ₁", "median λ₁", "max λ₁", "λ₁ > 0", "converged"],
-                 rows, "lrrrrrr")
+                         num(st["max"], 3), f"{st['positive']} of {st['n']}", conv, met])
+    return table(["study", "ω", "min λ₁", "median λ₁", "max λ₁", "λ₁ > 0", "converged",
+                  "interval within tolerance"], rows, "lrrrrrrr")
+
+
+def lyapunov_texts(ds, n: int) -> list[str]:
+    """λ₁ per value with its confidence interval, "−0.421 [−0.553, −0.288]"."""
+    def column(name):
+        return (np.asarray(ds[name].values, float) if name in ds else np.full(n, np.nan))
+
+    lam, low, high = (column(k) for k in ("lyapunov_per_period", "lyapunov_ci_low",
+                                          "lyapunov_ci_high"))
+    return [num(v, 3) + (f" [{num(a, 3)}, {num(b, 3)}]" if np.isfinite(a) else "")
+            for v, a, b in zip(lam, low, high)]
 
 
 def examples_md(s: StudyData, data: BookData) -> str:
@@ -88,8 +100,7 @@ def examples_md(s: StudyData, data: BookData) -> str:
     for w, ds in s.datasets.items():
         x = coordinate_values(ds, s.parameter)
         labels = motion_labels(ds)
-        lam = (np.asarray(ds["lyapunov_per_period"].values, float)
-               if "lyapunov_per_period" in ds else np.full(x.size, np.nan))
+        lam = lyapunov_texts(ds, x.size)
         comps = ([str(c) for c in ds["main_components"].values]
                  if "main_components" in ds else [""] * x.size)
         for i, v in enumerate(x):
@@ -97,7 +108,7 @@ def examples_md(s: StudyData, data: BookData) -> str:
             fig, paper = claimed[match[0]] if match else ("", "")
             fig_txt = figure_ref(fig) if fig in data.figures else (f"`{fig}`" if fig else "")
             rows.append([num(w), scaled(v, scale_of(s.parameter)) + unit_note(s.parameter),
-                         esc(paper) or "–", nb(labels[i]), num(lam[i], 3),
+                         esc(paper) or "–", nb(labels[i]), lam[i],
                          esc(comps[i]) or "–", fig_txt])
     return table(["ω", SYMBOLS.get(s.parameter, s.parameter), "the paper says", "ours",
                   "λ₁ per period", "main components", "figure"], rows, "rrllrll")
