@@ -1,6 +1,6 @@
 """cvbvs.plots: the figures of the replication, from the study datasets (never simulates).
 
-Every figure function takes xarray Datasets in the layout of :mod:`cvbvs.dataset` and returns
+Every figure function takes xarray Datasets in the layout of :mod:`cvbvs.pipeline.dataset` and returns
 a :class:`matplotlib.figure.Figure` (made without pyplot); :func:`save` writes PNG + SVG.
 
 =====================  ===========================================================
@@ -18,29 +18,15 @@ envelope               max_tau |y_b(x, tau)| along the beam, position of the max
 ``python -m cvbvs.plots --help`` is the command line.
 """
 
-# Loaded on first use, so that ``cvbvs.plots.catalogue`` (the figures' inputs, read when the
-# workflow builds its DAG) is importable without matplotlib.
-_EXPORTS = {
-    "bifurcation": ["bifurcation", "bifurcation_omegas", "poincare_points"],
-    "convergence": ["convergence", "convergence_measure"],
-    "envelope": ["beam_displacement", "envelope", "envelope_of", "peak_positions", "positions"],
-    "panels": ["four_panel", "value_index"],
-    "registry": ["FIGURES", "load", "make_figure", "paper_figure"],
-    "catalogue": ["PAPER_FIGURES", "dataset_path", "paper_inputs"],
-    "spectra": ["amplitude_spectrum", "spectra", "spectrum_3d", "spectrum_3d_omegas",
-                "spectrum_map", "spectrum_map_omegas"],
-    "style": ["label", "save"],
-}
-_MODULE_OF = {name: module for module, names in _EXPORTS.items() for name in names}
-
-
-def __getattr__(name):
-    if name not in _MODULE_OF:
-        raise AttributeError(f"module 'cvbvs.plots' has no attribute {name!r}")
-    import importlib
-
-    return getattr(importlib.import_module(f".{_MODULE_OF[name]}", __name__), name)
-
+from .bifurcation import bifurcation, bifurcation_omegas, poincare_points
+from .convergence import convergence, convergence_measure
+from .envelope import beam_displacement, envelope, envelope_of, peak_positions, positions
+from .panels import four_panel, value_index
+from .registry import (FIGURES, PAPER_FIGURES, dataset_path, load, make_figure, paper_figure,
+                       paper_inputs)  # PAPER_FIGURES: from cvbvs.pipeline.figures
+from .spectra import (amplitude_spectrum, spectra, spectrum_3d, spectrum_3d_omegas,
+                      spectrum_map, spectrum_map_omegas)
+from .style import label, save
 
 __all__ = [
     "FIGURES", "PAPER_FIGURES", "amplitude_spectrum", "beam_displacement", "bifurcation",

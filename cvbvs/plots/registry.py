@@ -3,7 +3,7 @@
 * :data:`FIGURES` -- kind -> (function, arity): ``"one"`` takes one dataset, ``"many"`` a
   list (one per omega);
 * :func:`make_figure` -- build one figure from datasets or NetCDF paths, optionally save it;
-* :data:`PAPER_FIGURES` (from :mod:`cvbvs.plots.catalogue`) -- the paper's figure names
+* :data:`PAPER_FIGURES` (from :mod:`cvbvs.pipeline.figures`) -- the paper's figure names
   (fig03, fig05a, ... fig24b_map) and the extra ones -> kind, input (study, omega) pairs;
 * :func:`paper_figure` -- one named figure from its analysed datasets.
 """
@@ -15,7 +15,7 @@ from typing import Any, Callable, Sequence
 
 from . import style as st
 from .bifurcation import bifurcation, bifurcation_omegas
-from .catalogue import PAPER_FIGURES, dataset_path, paper_inputs  # noqa: F401
+from ..pipeline.figures import PAPER_FIGURES, dataset_path, paper_inputs  # noqa: F401
 from .continuation import continuation
 from .convergence import convergence
 from .envelope import envelope

@@ -8,7 +8,7 @@ from cvbvs.paper.vocabulary import TABLE_STUDIES
 from cvbvs.pipeline import paths
 from cvbvs.pipeline.config import ConfigError, check_config
 from cvbvs.pipeline.studies import batch_job
-from cvbvs.plots.catalogue import PAPER_FIGURES  # the figures' inputs: no matplotlib
+from cvbvs.pipeline.figures import PAPER_FIGURES  # the figures and their inputs: no matplotlib
 from cvbvs.solve import aot
 
 # The one gate: cvbvs/pipeline/config.schema.yaml (its defaults filled into `config`), then

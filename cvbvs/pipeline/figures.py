@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from ..pipeline import paths
+from . import paths
 
 
 def _paper(kind, inputs, caption, **options):
