@@ -152,7 +152,7 @@ class BookData:
     def _figures(self) -> list[str]:
         """Figures whose every input is a configured, analysed study and whose PNG exists."""
         try:
-            from ..plots.catalogue import PAPER_FIGURES
+            from ..pipeline.figures import PAPER_FIGURES
         except ImportError:
             return []
         names = []
@@ -164,7 +164,7 @@ class BookData:
         return names
 
     def figure_specs(self) -> dict[str, dict]:
-        from ..plots.catalogue import PAPER_FIGURES
+        from ..pipeline.figures import PAPER_FIGURES
 
         return {n: PAPER_FIGURES[n] for n in self.figures}
 

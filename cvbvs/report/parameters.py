@@ -205,7 +205,7 @@ def paper_omegas() -> dict[str, list[float]]:
         if c["omega"] is not None and c["study"] in SWEEP_RANGES:
             out.setdefault(c["study"], set()).add(float(c["omega"]))
     try:
-        from ..plots.catalogue import PAPER_FIGURES
+        from ..pipeline.figures import PAPER_FIGURES
     except ImportError:  # matplotlib missing: the claims' omegas only
         PAPER_FIGURES = {}
     for spec in PAPER_FIGURES.values():

@@ -88,7 +88,7 @@ def lyapunov_texts(ds, n: int) -> list[str]:
 
 def examples_md(s: StudyData, data: BookData) -> str:
     """Example points (the four-panel figures): our label beside the paper's."""
-    from ...plots.catalogue import PAPER_FIGURES
+    from ...pipeline.figures import PAPER_FIGURES
 
     claimed = {}
     for name, spec in PAPER_FIGURES.items():
