@@ -69,8 +69,8 @@ def test_paper_figure(root, tmp_path):
     assert "103.075" in fig._suptitle.get_text()
     fig = paper_figure("fig09b_map", root)
     assert len(fig.axes) == 4
-    fig = paper_figure("fig03", root)
-    assert len(fig.axes) == 4
+    fig = paper_figure("fig03", root)  # three responses, two convergence measures
+    assert len([ax for ax in fig.axes if ax.get_visible()]) == 5
 
 
 def test_command_line(root, tmp_path, capsys):
