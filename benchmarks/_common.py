@@ -281,8 +281,10 @@ def fmt_sci(x: float, digits: int = 1) -> str:
 TENSOR_REVISION = "0fc245d"
 
 
-def tensor_kernel(revision: str = TENSOR_REVISION):
-    """integrate_steps of ``revision``'s cvbvs/kernels.py (read with ``git show``), JIT-compiled.
+def kernel_from_git(revision: str, path: str = "cvbvs/solve/kernels.py"):
+    """integrate_steps of ``revision``'s kernel module ``path`` (read with ``git show``),
+    JIT-compiled.  The module must import nothing of the package (true up to the split of
+    the block order into cvbvs/solve/blocks.py).
 
     The source is written to a per-revision temporary directory so that numba's cache works
     across runs.  Raises RuntimeError when the git history is not available.
@@ -292,22 +294,47 @@ def tensor_kernel(revision: str = TENSOR_REVISION):
     from pathlib import Path
 
     root = Path(__file__).resolve().parent.parent
-    done = subprocess.run(["git", "-C", str(root), "show", f"{revision}:cvbvs/kernels.py"],
+    done = subprocess.run(["git", "-C", str(root), "show", f"{revision}:{path}"],
                           capture_output=True, text=True, timeout=30)
     if done.returncode != 0:
-        raise RuntimeError(f"git show {revision}:cvbvs/kernels.py failed: {done.stderr.strip()}")
-    where = Path(tempfile.gettempdir()) / f"cvbvs-tensor-kernel-{revision}"
+        raise RuntimeError(f"git show {revision}:{path} failed: {done.stderr.strip()}")
+    where = Path(tempfile.gettempdir()) / f"cvbvs-kernel-{revision}"
     where.mkdir(exist_ok=True)
-    path = where / "tensor_kernels.py"
-    if not path.is_file() or path.read_text() != done.stdout:
-        path.write_text(done.stdout)
-    name = f"tensor_kernels_{revision}"
+    file = where / "old_kernels.py"
+    if not file.is_file() or file.read_text() != done.stdout:
+        file.write_text(done.stdout)
+    name = f"old_kernels_{revision}"
     if name not in sys.modules:  # numba's cache needs the module importable by name
-        spec = importlib.util.spec_from_file_location(name, path)
+        spec = importlib.util.spec_from_file_location(name, file)
         module = importlib.util.module_from_spec(spec)
         sys.modules[name] = module
         spec.loader.exec_module(module)
     return sys.modules[name].integrate_steps
+
+
+def tensor_kernel(revision: str = TENSOR_REVISION):
+    """The old tensor kernel (its module was cvbvs/kernels.py then)."""
+    return kernel_from_git(revision, "cvbvs/kernels.py")
+
+
+class kernel_swapped:
+    """Context manager: :func:`cvbvs.solve.integrate.advance` calls ``function`` (a kernel of
+    the same flat signature, e.g. :func:`kernel_from_git`) inside it."""
+
+    def __init__(self, function, label: str = "swapped"):
+        self.choice = (function, label)
+
+    def __enter__(self):
+        from cvbvs.solve import integrate
+
+        self._names = integrate.__dict__
+        self._saved = self._names["kernel"]
+        self._names["kernel"] = lambda: self.choice
+        return self
+
+    def __exit__(self, *exc):
+        self._names["kernel"] = self._saved
+        return False
 
 
 @functools.lru_cache(maxsize=None)
@@ -326,21 +353,24 @@ def tensor_arguments(system: System) -> tuple:
             t.j, t.i, t.k, t.l, np.ascontiguousarray(c.kbN * t.coef))
 
 
-class tensor_path:
+class tensor_path(kernel_swapped):
     """Context manager: cvbvs.simulate.run integrates with the old tensor kernel inside it.
 
     Everything else of a run (set-up, matrices, initial state, records) is the current code;
-    only the kernel and its cubic arguments are swapped, in ``run``'s own namespace.
+    only the kernel and its cubic arguments (in ``run``'s own namespace) are swapped.  The old
+    kernel's flat arguments are the current ones with the tensor's five arrays in place of
+    the two cubic matrices.
     """
 
+    def __init__(self):
+        super().__init__(tensor_kernel(), "tensor")
+
     def __enter__(self):
-        kernel = tensor_kernel()
-        self._names = run.__globals__
-        self._saved = {k: self._names[k] for k in ("integrate_steps", "kernel_arguments")}
-        self._names["integrate_steps"] = kernel
-        self._names["kernel_arguments"] = tensor_arguments
-        return self
+        self._run_names = run.__globals__
+        self._saved_arguments = self._run_names["kernel_arguments"]
+        self._run_names["kernel_arguments"] = tensor_arguments
+        return super().__enter__()
 
     def __exit__(self, *exc):
-        self._names.update(self._saved)
-        return False
+        self._run_names["kernel_arguments"] = self._saved_arguments
+        return super().__exit__(*exc)

@@ -6,7 +6,7 @@ cost against the number of modes.
     (``Result.wall_time``) of runs of 5e5 steps, 9 rounds, minimum and median; a warm-up call
     excludes compilation / cache loading.  The floating-point work of one step is counted from
     the kernel's loops: the number of force evaluations and of (2m x 2m) / (2m x m)
-    matrix-vector products is read from the kernel source (cvbvs.solve.kernels.integrate_steps, the
+    matrix-vector products is read from the kernel source (cvbvs.solve.kernels._etdrk4_step and _rk4_stages, the
     plain step without the optional tangent propagation), each product a x b costing 2ab + 2a
     flops as written (``acc += M[a, b] x[b]``, then ``out[a] += scale * acc``), the force
     routine 4n + 2m + 22 + q (4n + 2) flops plus one sin (q = 2n collocation points of the
@@ -50,7 +50,8 @@ cost against the number of modes.
 
     python benchmarks/core.py            # full (~4-5 min on the shared 2-core machine)
     python benchmarks/core.py --quick    # smoke run (< 1 min)
-    python benchmarks/core.py --only c   # one part
+    python benchmarks/core.py --only c   # one part (a or c)
+    python benchmarks/core.py --only a --against REV   # step cost against REV's kernel
 
 Last line: ``RESULT us_per_step=<x> speedup_vs_scipy=<y> ...`` with x the etdrk4 microseconds
 per step at n = 2 (minimum over repeats) and y the smallest speedup over the two profiles and
@@ -78,7 +79,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from _common import (  # noqa: E402
     Timeout, analytic_jacobian, build_system, check_jacobian, kernel_chunk, kernel_info,
-    numba_rhs, rel_error, samples, scipy_samples, static_state, tensor_path,
+    kernel_from_git, kernel_swapped, numba_rhs, rel_error, samples, scipy_samples,
+    static_state, tensor_path,
 )
 from cvbvs.solve.simulate import DEFAULT_STEPS_PER_PERIOD, RunSettings, run  # noqa: E402
 
@@ -91,42 +93,30 @@ TOL = 1e-8
 
 
 def kernel_structure() -> dict:
-    """Force calls and matrix-vector products per step, read from the kernel source."""
-    fallback = {"etdrk4": dict(force=4, nn=4, nm=6), "rk4": dict(force=4, deriv=4),
+    """Force calls and matrix-vector products per step, read from the kernel's step functions
+    (cvbvs.solve.kernels._etdrk4_step and _rk4_stages, the plain step without the tangent).
+
+    ETDRK4's fused products: _matvec(E2 ..) one (2m x 2m); _stage one (2m x m); _stage_c one
+    of each; _etd_update one (2m x 2m) and three (2m x m).
+    """
+    fallback = {"etdrk4": dict(force=4, nn=3, nm=6), "rk4": dict(force=4, deriv=4),
                 "source": "assumed (kernel source not inspectable)"}
     try:
-        try:
-            from cvbvs.solve import kernels as mod
-        except ImportError:
-            from cvbvs.solve import integrate as mod
-        src = inspect.getsource(mod.integrate_steps)
-        mt = re.search(r"\n(\s*)if method == 0", src)
-        indent = mt.group(1)
-        start = mt.end()
-        mel = re.search(r"\n" + indent + r"else\s*:", src[start:])
-        etd = src[start:start + mel.start()]
-        rk = src[start + mel.end():]
-        mend = re.search(r"\n" + indent[:-4] + r"\S", rk) if len(indent) >= 4 else None
-        if mend:
-            rk = rk[:mend.start()]
-
-        def main_part(block):  # the optional tangent propagation is not part of a plain step
-            i = block.find("if advance_tangent")
-            return block if i < 0 else block[:i]
-
-        etd, rk = main_part(etd), main_part(rk)
-        comb = etd.count("_etd_combine(")
-        names = re.findall(r"_matvec_add\(\s*(\w+)\s*,", etd)
-        nn = comb + sum(nm in ("E", "E2") for nm in names)
-        nmv = comb + sum(nm in ("Q", "F1", "F2", "F3") for nm in names)
+        from cvbvs.solve import kernels as mod
+        etd = inspect.getsource(mod._etdrk4_step)
+        rk = inspect.getsource(mod._rk4_stages)
+        stage, stage_c, update = (etd.count(f"{f}(") for f in ("_stage", "_stage_c",
+                                                                "_etd_update"))
+        nn = etd.count("_matvec(") + stage_c + update
+        nm = stage + stage_c + 3 * update
         force_e = etd.count("_load_and_cubic(")
-        force_r = rk.count("_load_and_cubic(") + rk.count("_rk4_derivative(")
-        deriv = rk.count("_linear_derivative(") + rk.count("_rk4_derivative(")
-        if not (force_e and nn and nmv and force_r and deriv):
+        force_r = rk.count("_load_and_cubic(")
+        deriv = rk.count("_linear_derivative(")
+        if not (force_e and nn and nm and force_r and deriv):
             return fallback
-        return {"etdrk4": dict(force=force_e, nn=nn, nm=nmv),
+        return {"etdrk4": dict(force=force_e, nn=nn, nm=nm),
                 "rk4": dict(force=force_r, deriv=deriv),
-                "source": f"read from {mod.__name__}.integrate_steps"}
+                "source": f"read from {mod.__name__}._etdrk4_step and _rk4_stages"}
     except Exception:
         return fallback
 
@@ -270,7 +260,20 @@ def reference_loops(n: int, target_s: float) -> dict:
     return out
 
 
-def part_a(quick: bool) -> dict:
+def _kernel_chunk_of(function, system, spp: int, method: str, steps: int):
+    """kernel_chunk with ``function`` as the kernel (swapped in for each call)."""
+    with kernel_swapped(function):
+        chunk = kernel_chunk(system, spp, method, steps)
+
+    def timed():
+        with kernel_swapped(function):
+            return chunk()
+    return timed
+
+
+def part_a(quick: bool, against: str | None = None) -> dict:
+    """With ``against`` (a git revision), the kernel of that revision is timed in the same
+    rounds: the step cost of a kernel change, measured under the same load."""
     print("\n=== (a) cost of one step at n = 2 (literal profile, omega = 1.95) ===")
     system = build_system("literal")
     n = system.n_modes
@@ -282,6 +285,10 @@ def part_a(quick: bool) -> dict:
     # kernel runs and reference loops interleaved, round after round (noisy shared machine)
     kernels_ = {"etdrk4": kernel_chunk(system, spp, "etdrk4", steps),
                 "rk4": kernel_chunk(system, 8192, "rk4", steps)}
+    if against:
+        old = kernel_from_git(against)
+        kernels_.update({f"etdrk4@{against}": _kernel_chunk_of(old, system, spp, "etdrk4", steps),
+                         f"rk4@{against}": _kernel_chunk_of(old, system, 8192, "rk4", steps)})
     refs = reference_loops(n, target_s=0.05 if quick else 0.15)
     kt = {k: [] for k in kernels_}
     rt = {k: [] for k in refs}
@@ -304,6 +311,14 @@ def part_a(quick: bool) -> dict:
     print(f"  etdrk4 at spp = {spp} (default): {e_min:.3f} / {e_med:.3f} us per step")
     print(f"  rk4    at spp = 8192 (stable):   {r_min:.3f} / {r_med:.3f} us per step "
           f"(rk4/etdrk4 per step = {r_min / e_min:.2f})")
+    against_ratios = {}
+    for method in ("etdrk4", "rk4") if against else ():
+        old_t = kt[f"{method}@{against}"]
+        against_ratios[method] = min(kt[method]) / min(old_t)
+        print(f"  {method:6s} with the kernel of {against}: {min(old_t):.3f} / "
+              f"{statistics.median(old_t):.3f} us per step (now / then, min: "
+              f"{against_ratios[method]:.3f}; median: "
+              f"{statistics.median(kt[method]) / statistics.median(old_t):.3f})")
     se, sr = struct["etdrk4"], struct["rk4"]
     print(f"flop count per step ({struct['source']}); n = {n}, m = {m}, 2m = {2 * m}, "
           f"cubic on q = {q} collocation points:")
@@ -325,7 +340,15 @@ def part_a(quick: bool) -> dict:
         tr = fr["total"] / (v * 1e3)
         print(f"    vs {k:13s}: etdrk4 {e_min / te:6.2f}   rk4 {r_min / tr:6.2f}")
     return dict(us_step=e_min, us_step_med=e_med, rk4_us=r_min, flops=fe["total"],
-                ratio_R1=e_min / (fe["total"] / (rates["R1 strict"] * 1e3)), struct=struct)
+                ratio_R1=e_min / (fe["total"] / (rates["R1 strict"] * 1e3)), struct=struct,
+                against=against, against_ratios=against_ratios)
+
+
+def _part_a_result(a: dict) -> str:
+    out = f"us_per_step={a['us_step']:.3g}"
+    for method, ratio in a["against_ratios"].items():
+        out += f" {method}_step_over_{a['against']}={ratio:.3g}"
+    return out
 
 
 # =========================================================================================
@@ -713,7 +736,9 @@ def part_c(quick: bool, struct: dict) -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="smoke run (< 1 min)")
-    ap.add_argument("--only", choices=("a", "b", "c"), help="run one part")
+    ap.add_argument("--only", choices=("a", "c"), help="run one part")
+    ap.add_argument("--against", metavar="REV",
+                    help="part (a) also times the kernel of git revision REV, interleaved")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     print(f"cvbvs core benchmark{' (--quick)' if args.quick else ''}; {kernel_info()}")
@@ -721,7 +746,10 @@ def main(argv=None) -> int:
         c = part_c(args.quick, kernel_structure())
         print(f"RESULT {_part_c_result(c)}")
         return 0
-    a = part_a(args.quick)
+    a = part_a(args.quick, args.against)
+    if args.only == "a":
+        print(f"RESULT {_part_a_result(a)}")
+        return 0
     print("\n=== (b) one bifurcation value: cvbvs against scipy.integrate at the same accuracy "
           "===")
     b = [part_b_profile(name, args.quick) for name in ("literal", "diagnostic")]
@@ -738,7 +766,7 @@ def main(argv=None) -> int:
     honest = min(min(r["speedup"], r["speedup_nb"]) for r in b)
     print("speedup_vs_scipy below = the smallest of these (profile and vector field)")
     print(f"total benchmark time {time.perf_counter() - t0:.0f} s")
-    print(f"RESULT us_per_step={a['us_step']:.3g} speedup_vs_scipy={honest:.3g} "
+    print(f"RESULT {_part_a_result(a)} speedup_vs_scipy={honest:.3g} "
           f"{_part_c_result(c)}")
     return 0
 

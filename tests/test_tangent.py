@@ -13,7 +13,8 @@ import pytest
 
 from cvbvs.analysis.lyapunov import from_log_growth
 from cvbvs.model.dimensionless import coefficients
-from cvbvs.solve.integrate import Stepper, integrate_steps, kernel_arguments
+from cvbvs.solve.integrate import Record, Stepper, Tangent, kernel_arguments
+from cvbvs.solve.integrate import advance as kernel_advance
 from cvbvs.model.system import assemble, linearise, static_equilibrium
 from cvbvs.model.profile import load_profile
 from cvbvs.solve.simulate import simulate
@@ -21,15 +22,12 @@ from cvbvs.solve.simulate import simulate
 
 def advance(system, z0, v0, periods, spp, method):
     """Integrate state and tangent without renormalisation (renorm_stride beyond the run)."""
-    h = system.period / spp
-    stepper = Stepper.build(system, h, method)
+    stepper = Stepper.build(system, system.period / spp, method)
     z, v = z0.copy(), v0.copy()
-    empty = np.zeros((0, z.size))
     info = np.zeros(2, dtype=np.int64)
     total = periods * spp
-    integrate_steps(z, 0, total, h, 0.0, system.omega_tau, ("etdrk4", "rk4").index(method),
-                    stepper.lin, *kernel_arguments(system), 0, spp, empty, 0, 1, empty, 1e9,
-                    info, v, 0, total + 1, np.zeros(1))
+    kernel_advance(z, 0, total, stepper, 0.0, system.omega_tau, kernel_arguments(system),
+                   Record.nothing(z.size), Tangent(v, 0, total + 1, np.zeros(1)), 1e9, info)
     assert info[0] == 0
     return z, v
 

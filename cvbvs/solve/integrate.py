@@ -49,10 +49,11 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
-from . import aot
+from . import aot, blocks
 from ..model.system import System
 
 METHODS = ("etdrk4", "rk4")
@@ -75,9 +76,60 @@ def kernel():
     return integrate_steps, "jit"
 
 
-def integrate_steps(*args):
-    """Run the chosen kernel (see :func:`cvbvs.solve.kernels.integrate_steps` for the arguments)."""
-    return kernel()[0](*args)
+class SystemArrays(NamedTuple):
+    """The system's non-linear and load arrays, as the kernel takes them."""
+
+    phi_b: np.ndarray  #: beam mode shapes at the contact point, (n,)
+    f_static: np.ndarray  #: static load on each coordinate, (m,)
+    f_dyn: np.ndarray  #: amplitude of the load at sin(omega tau), (m,)
+    vehicle_cubic: np.ndarray  #: cubic tire stiffness, tire damping, suspension stiffness, damping
+    cubic_evaluate: np.ndarray  #: the foundation's cubic: modes at the collocation points, (q, n)
+    cubic_project: np.ndarray  #: ... and back onto the modes, kbN folded in, (q, n)
+
+
+class Record(NamedTuple):
+    """Which steps' states the kernel stores: step ``poincare_start + k * steps_per_period`` in
+    ``poincare[k]`` and ``dense_start + k * dense_stride`` in ``dense[k]`` (k inside the arrays).
+    """
+
+    poincare_start: int
+    steps_per_period: int
+    poincare: np.ndarray  #: (samples, 2m), written in place
+    dense_start: int
+    dense_stride: int
+    dense: np.ndarray  #: (samples, 2m), written in place
+
+    @classmethod
+    def nothing(cls, size: int) -> "Record":
+        empty = np.zeros((0, size))
+        return cls(0, 1, empty, 0, 1, empty)
+
+
+class Tangent(NamedTuple):
+    """A perturbation advanced with the state from step ``renorm_start`` on and renormalised
+    every ``renorm_stride`` steps; the k-th renormalisation stores log |vector| in
+    ``log_growth[k]``.  :meth:`none` turns the tangent off."""
+
+    vector: np.ndarray  #: (2m,), advanced in place; empty: no tangent
+    renorm_start: int
+    renorm_stride: int
+    log_growth: np.ndarray  #: written in place
+
+    @classmethod
+    def none(cls) -> "Tangent":
+        return cls(np.zeros(0), 0, 1, np.zeros(0))
+
+
+def advance(z: np.ndarray, step0: int, step1: int, stepper: "Stepper", tau0: float,
+            omega: float, arrays: SystemArrays, record: Record, tangent: Tangent,
+            bound: float, info: np.ndarray) -> None:
+    """Advance ``z`` in place from global step ``step0`` to ``step1`` with the chosen kernel
+    (:func:`kernel`); ``info`` receives (status, last step reached).  The one call of the
+    kernel, whose flat argument order (the AOT signature) is this: see
+    :func:`cvbvs.solve.kernels.integrate_steps`."""
+    kernel()[0](z, int(step0), int(step1), stepper.h, tau0, omega,
+                METHODS.index(stepper.method), stepper.lin, *arrays, *record, float(bound),
+                info, *tangent)
 
 
 # --- set-up in numpy --------------------------------------------------------------------------
@@ -139,9 +191,10 @@ def phi_functions(Z: np.ndarray, order: int = 3, scale: np.ndarray | None = None
 class Stepper:
     """Precomputed matrices of one method at one step size, packed as the kernel expects.
 
-    ``lin`` is (9, 2m, 2m), zero-padded: M^-1 K, M^-1 C, M^-1, then for ETDRK4 exp(hA),
-    exp(hA/2), Q = h/2 phi_1(hA/2) B, and h f_i(hA) B with Cox & Matthews' f1 = phi_1 - 3 phi_2
-    + 4 phi_3, f2 = phi_2 - 2 phi_3, f3 = -phi_2 + 4 phi_3, where B = [0; M^-1].
+    ``lin`` is (9, 2m, 2m), zero-padded, in the order of :mod:`cvbvs.solve.blocks`: M^-1 K,
+    M^-1 C, M^-1, then for ETDRK4 exp(hA), exp(hA/2), Q = h/2 phi_1(hA/2) B, and h f_i(hA) B
+    with Cox & Matthews' f1 = phi_1 - 3 phi_2 + 4 phi_3, f2 = phi_2 - 2 phi_3, f3 = -phi_2 +
+    4 phi_3, where B = [0; M^-1].  :meth:`block` reads one back at its shape.
     """
 
     method: str
@@ -154,25 +207,33 @@ class Stepper:
             raise ValueError(f"method {method!r}: expected one of {METHODS}")
         m = system.m
         Mi = system.Minv
-        blocks = [Mi @ system.K, Mi @ system.C, Mi]
+        packed = {blocks.MIK: Mi @ system.K, blocks.MIC: Mi @ system.C, blocks.MI: Mi}
         if method == "etdrk4":
             A = system.first_order_matrix()
             B = np.vstack([np.zeros((m, m)), Mi])
             scale = velocity_scaling(system)
             E, p1, p2, p3 = phi_functions(h * A, scale=scale)
             E2, q1, _, _ = phi_functions(0.5 * h * A, scale=scale)
-            blocks += [E, E2, 0.5 * h * q1 @ B, h * (p1 - 3 * p2 + 4 * p3) @ B,
-                       h * (p2 - 2 * p3) @ B, h * (-p2 + 4 * p3) @ B]
-        lin = np.zeros((9, 2 * m, 2 * m))
-        for k, block in enumerate(blocks):
+            packed.update({blocks.E: E, blocks.E2: E2, blocks.Q: 0.5 * h * q1 @ B,
+                           blocks.F1: h * (p1 - 3 * p2 + 4 * p3) @ B,
+                           blocks.F2: h * (p2 - 2 * p3) @ B, blocks.F3: h * (-p2 + 4 * p3) @ B})
+        lin = np.zeros((blocks.COUNT, 2 * m, 2 * m))
+        for k, block in packed.items():
             lin[k, :block.shape[0], :block.shape[1]] = block
         return cls(method, h, lin)
 
+    def block(self, index: int) -> np.ndarray:
+        """Block ``index`` (a :mod:`cvbvs.solve.blocks` constant) at its own shape."""
+        m = self.lin.shape[1] // 2
+        rows = m if index in (blocks.MIK, blocks.MIC, blocks.MI) else 2 * m
+        cols = 2 * m if index in (blocks.E, blocks.E2) else m
+        return self.lin[index, :rows, :cols]
 
-def kernel_arguments(system: System) -> tuple:
-    """The system's non-linear and load arrays in the kernel's argument order."""
+
+def kernel_arguments(system: System) -> SystemArrays:
+    """The system's non-linear and load arrays, contiguous, as the kernel takes them."""
     cubic = system.cubic
-    return (
+    return SystemArrays(
         np.ascontiguousarray(system.phi_b), np.ascontiguousarray(system.f_static),
         np.ascontiguousarray(system.f_dyn), np.ascontiguousarray(system.vehicle_cubic),
         np.ascontiguousarray(cubic.evaluate), np.ascontiguousarray(cubic.project),

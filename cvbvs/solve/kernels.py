@@ -5,10 +5,32 @@ just in time (``numba.njit(cache=True)``, the fallback) or ahead of time into a 
 extension module (:mod:`cvbvs.solve.aot`), which a per-value pipeline job loads without importing
 numba at all.  :mod:`cvbvs.solve.integrate` chooses.  Keep the signatures here in step with
 :data:`cvbvs.solve.aot.SIGNATURE`.
+
+The named steps of :func:`integrate_steps` (recording, an ETDRK4 step and its tangent, an RK4
+step and its tangent) are compiled with ``forceinline=True`` (LLVM's alwaysinline): as plain
+calls, or inlined by numba itself (``inline="always"``), the reference counting of their two
+dozen array arguments made a step 1.6-1.9 times slower (benchmarks/core.py --only a
+--against REV measures a kernel against an earlier revision's, interleaved).
 """
 
 import numpy as np
 from numba import njit
+
+#: Where each matrix sits in the ``lin`` stack of :class:`cvbvs.solve.integrate.Stepper`.  The
+#: one home of the order; :mod:`cvbvs.solve.blocks` reads it from this source for the packing
+#: (without numba).  It must be in this file: numba's disk cache is invalidated only by edits
+#: of this file and keeps the constants it was compiled with, so an imported order could go
+#: stale.
+LIN_MIK = 0  #: M^-1 K (m x m), the linear part of RK4
+LIN_MIC = 1  #: M^-1 C (m x m)
+LIN_MI = 2  #: M^-1 (m x m)
+LIN_E = 3  #: exp(hA) (2m x 2m), ETDRK4
+LIN_E2 = 4  #: exp(hA/2) (2m x 2m)
+LIN_Q = 5  #: h/2 phi_1(hA/2) B (2m x m)
+LIN_F1 = 6  #: h f_1(hA) B (2m x m), Cox & Matthews' update weights
+LIN_F2 = 7
+LIN_F3 = 8
+LIN_COUNT = 9  #: blocks in the stack
 
 STATUS_OK = 0
 STATUS_UNBOUNDED = 1
@@ -135,6 +157,111 @@ def _matvec(Mat, x, out):
         out[i] = acc
 
 
+@njit(cache=True, forceinline=True)
+def _record(s, z, poincare_start, steps_per_period, poincare, dense_start, dense_stride,
+            dense):
+    """Store the state of step ``s`` in the Poincare and dense records if it is due there."""
+    if s >= poincare_start and (s - poincare_start) % steps_per_period == 0:
+        k = (s - poincare_start) // steps_per_period
+        if k < poincare.shape[0]:
+            poincare[k, :] = z
+    if s >= dense_start and (s - dense_start) % dense_stride == 0:
+        k = (s - dense_start) // dense_stride
+        if k < dense.shape[0]:
+            dense[k, :] = z
+
+
+@njit(cache=True, forceinline=True)
+def _renormalise(k, tangent, log_growth):
+    """The k-th renormalisation: log_growth[k] = log |tangent| (if k fits), tangent /= |tangent|."""
+    norm = np.sqrt(np.sum(tangent * tangent))
+    if k < log_growth.shape[0]:
+        log_growth[k] = np.log(norm)
+    tangent /= norm
+
+
+@njit(cache=True, forceinline=True)
+def _etdrk4_step(z, tau, h, m, omega, E, E2, Q, F1, F2, F3, phi_b, f_static, f_dyn,
+                 veh, ce, cp, w, a, b, c, r0, r1, r2, r3, znew):
+    """One ETDRK4 step (Cox & Matthews 2002) into ``znew``; leaves the stages a, b, c and
+    their forces r0..r3 for :func:`_etdrk4_tangent`.  w = exp(hA/2) z is shared by a, b."""
+    _matvec(E2, z, w)
+    _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r0)
+    _stage(w, Q, r0, a)  # a = E2 z + Q r(z)
+    _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r1)
+    _stage(w, Q, r1, b)  # b = E2 z + Q r(a)
+    _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r2)
+    _stage_c(E2, a, Q, r2, r0, c)  # c = E2 a + Q (2 r(b) - r(z))
+    _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r3)
+    _etd_update(E, z, F1, F2, F3, r0, r1, r2, r3, znew)
+
+
+@njit(cache=True, forceinline=True)
+def _etdrk4_tangent(z, a, b, c, tangent, m, E, E2, Q, F1, F2, F3, phi_b, veh, ce, cp,
+                    dw, da, db, dc, d0, d1, d2, d3, dnew):
+    """The same stages as :func:`_etdrk4_step`, differentiated: the new tangent into ``dnew``."""
+    _matvec(E2, tangent, dw)
+    _load_and_cubic_tangent(z, tangent, m, phi_b, veh, ce, cp, d0)
+    _stage(dw, Q, d0, da)
+    _load_and_cubic_tangent(a, da, m, phi_b, veh, ce, cp, d1)
+    _stage(dw, Q, d1, db)
+    _load_and_cubic_tangent(b, db, m, phi_b, veh, ce, cp, d2)
+    _stage_c(E2, da, Q, d2, d0, dc)
+    _load_and_cubic_tangent(c, dc, m, phi_b, veh, ce, cp, d3)
+    _etd_update(E, tangent, F1, F2, F3, d0, d1, d2, d3, dnew)
+
+
+@njit(cache=True, forceinline=True)
+def _rk4_stages(z, tau, h, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, ce, cp,
+                a, b, c, r0, r1, r2, r3, k1, k2, k3, k4):
+    """The classical RK4 stages: intermediate states a, b, c and slopes k1..k4 (z unchanged,
+    so that :func:`_rk4_tangent` can use the same stages before :func:`_rk4_update`)."""
+    N = z.shape[0]
+    _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r0)
+    _linear_derivative(z, r0, m, MiK, MiC, Mi, k1)
+    for i in range(N):
+        a[i] = z[i] + 0.5 * h * k1[i]
+    _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r1)
+    _linear_derivative(a, r1, m, MiK, MiC, Mi, k2)
+    for i in range(N):
+        b[i] = z[i] + 0.5 * h * k2[i]
+    _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r2)
+    _linear_derivative(b, r2, m, MiK, MiC, Mi, k3)
+    for i in range(N):
+        c[i] = z[i] + h * k3[i]
+    _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r3)
+    _linear_derivative(c, r3, m, MiK, MiC, Mi, k4)
+
+
+@njit(cache=True, forceinline=True)
+def _rk4_tangent(a, b, c, z, tangent, h, m, MiK, MiC, Mi, phi_b, veh, ce, cp,
+                 da, db, dc, d0, d1, d2, d3, t1, t2, t3, t4):
+    """RK4 applied to the variational equation on the stages of :func:`_rk4_stages`."""
+    N = z.shape[0]
+    _load_and_cubic_tangent(z, tangent, m, phi_b, veh, ce, cp, d0)
+    _linear_derivative(tangent, d0, m, MiK, MiC, Mi, t1)
+    for i in range(N):
+        da[i] = tangent[i] + 0.5 * h * t1[i]
+    _load_and_cubic_tangent(a, da, m, phi_b, veh, ce, cp, d1)
+    _linear_derivative(da, d1, m, MiK, MiC, Mi, t2)
+    for i in range(N):
+        db[i] = tangent[i] + 0.5 * h * t2[i]
+    _load_and_cubic_tangent(b, db, m, phi_b, veh, ce, cp, d2)
+    _linear_derivative(db, d2, m, MiK, MiC, Mi, t3)
+    for i in range(N):
+        dc[i] = tangent[i] + h * t3[i]
+    _load_and_cubic_tangent(c, dc, m, phi_b, veh, ce, cp, d3)
+    _linear_derivative(dc, d3, m, MiK, MiC, Mi, t4)
+    _rk4_update(tangent, h, t1, t2, t3, t4)
+
+
+@njit(cache=True, forceinline=True)
+def _rk4_update(x, h, k1, k2, k3, k4):
+    """x += h/6 (k1 + 2 k2 + 2 k3 + k4), in place."""
+    for i in range(x.shape[0]):
+        x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+
+
 @njit(cache=True)
 def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_static, f_dyn,
                     veh, ce, cp, poincare_start, steps_per_period, poincare,
@@ -142,8 +269,14 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
                     renorm_stride, log_growth):
     """Advance ``z`` in place from global step ``step0`` to ``step1``.
 
-    ``lin`` stacks the method's matrices, zero-padded to (9, 2m, 2m): M^-1 K, M^-1 C, M^-1
-    (m x m), exp(hA), exp(hA/2) (2m x 2m), and Q, F1, F2, F3 (2m x m) of ETDRK4.  The state at
+    Flat arguments, because the ahead-of-time build exports this signature; Python code calls
+    it through :func:`cvbvs.solve.integrate.advance`, whose structures name the groups:
+    (``phi_b`` .. ``cp``) :class:`~cvbvs.solve.integrate.SystemArrays`, (``poincare_start`` ..
+    ``dense``) :class:`~cvbvs.solve.integrate.Record`, (``tangent`` .. ``log_growth``)
+    :class:`~cvbvs.solve.integrate.Tangent`.
+
+    ``lin`` stacks the method's matrices, zero-padded to (9, 2m, 2m), in the order of the
+    ``LIN_*`` constants above.  The state at
     step s is written to ``poincare[k]`` when s = poincare_start + k * steps_per_period and to
     ``dense[k]`` when s = dense_start + k * dense_stride (for k inside the arrays).  On return
     ``info`` holds (status, last step reached).  ``ce``, ``cp`` are the (q, n) matrices of the
@@ -157,18 +290,17 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
     """
     N = z.shape[0]
     m = N // 2
-    MiK = lin[0, :m, :m]
-    MiC = lin[1, :m, :m]
-    Mi = lin[2, :m, :m]
-    E = lin[3]
-    E2 = lin[4]
-    Q = lin[5, :, :m]
-    F1 = lin[6, :, :m]
-    F2 = lin[7, :, :m]
-    F3 = lin[8, :, :m]
+    MiK = lin[LIN_MIK, :m, :m]
+    MiC = lin[LIN_MIC, :m, :m]
+    Mi = lin[LIN_MI, :m, :m]
+    E = lin[LIN_E]
+    E2 = lin[LIN_E2]
+    Q = lin[LIN_Q, :, :m]
+    F1 = lin[LIN_F1, :, :m]
+    F2 = lin[LIN_F2, :, :m]
+    F3 = lin[LIN_F3, :, :m]
     info[0] = STATUS_OK
     with_tangent = tangent.shape[0] == N
-    n_growth = log_growth.shape[0]
     # stage values of the state (a, b, c) and of the tangent (da, db, dc), forces r*, dr*
     a = np.empty(N)
     b = np.empty(N)
@@ -196,86 +328,33 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
     t2 = np.empty(N)
     t3 = np.empty(N)
     t4 = np.empty(N)
-    n_p = poincare.shape[0]
-    n_d = dense.shape[0]
     for s in range(step0, step1 + 1):
-        if s >= poincare_start and (s - poincare_start) % steps_per_period == 0:
-            k = (s - poincare_start) // steps_per_period
-            if k < n_p:
-                poincare[k, :] = z
-        if s >= dense_start and (s - dense_start) % dense_stride == 0:
-            k = (s - dense_start) // dense_stride
-            if k < n_d:
-                dense[k, :] = z
+        _record(s, z, poincare_start, steps_per_period, poincare, dense_start, dense_stride,
+                dense)
         # s > step0: a chained call's first step is the previous call's last, renormalised
         # there already (again here, it would overwrite that log growth with log 1 = 0)
         if (with_tangent and s > renorm_start and s > step0
                 and (s - renorm_start) % renorm_stride == 0):
-            k = (s - renorm_start) // renorm_stride - 1
-            norm = np.sqrt(np.sum(tangent * tangent))
-            if k < n_growth:
-                log_growth[k] = np.log(norm)
-            tangent /= norm
+            _renormalise((s - renorm_start) // renorm_stride - 1, tangent, log_growth)
         if s == step1:
             break
         tau = tau0 + s * h
         advance_tangent = with_tangent and s >= renorm_start
-        if method == 0:  # ETDRK4 (Cox & Matthews 2002); w = exp(hA/2) z is shared by a, b
-            _matvec(E2, z, w)
-            _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r0)
-            _stage(w, Q, r0, a)  # a = E2 z + Q r(z)
-            _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r1)
-            _stage(w, Q, r1, b)  # b = E2 z + Q r(a)
-            _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r2)
-            _stage_c(E2, a, Q, r2, r0, c)  # c = E2 a + Q (2 r(b) - r(z))
-            _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r3)
-            _etd_update(E, z, F1, F2, F3, r0, r1, r2, r3, znew)
-            if advance_tangent:  # the same stages, differentiated
-                _matvec(E2, tangent, dw)
-                _load_and_cubic_tangent(z, tangent, m, phi_b, veh, ce, cp, d0)
-                _stage(dw, Q, d0, da)
-                _load_and_cubic_tangent(a, da, m, phi_b, veh, ce, cp, d1)
-                _stage(dw, Q, d1, db)
-                _load_and_cubic_tangent(b, db, m, phi_b, veh, ce, cp, d2)
-                _stage_c(E2, da, Q, d2, d0, dc)
-                _load_and_cubic_tangent(c, dc, m, phi_b, veh, ce, cp, d3)
-                _etd_update(E, tangent, F1, F2, F3, d0, d1, d2, d3, dnew)
+        if method == 0:
+            _etdrk4_step(z, tau, h, m, omega, E, E2, Q, F1, F2, F3, phi_b, f_static,
+                         f_dyn, veh, ce, cp, w, a, b, c, r0, r1, r2, r3, znew)
+            if advance_tangent:
+                _etdrk4_tangent(z, a, b, c, tangent, m, E, E2, Q, F1, F2, F3, phi_b, veh,
+                                ce, cp, dw, da, db, dc, d0, d1, d2, d3, dnew)
                 tangent[:] = dnew
             z[:] = znew
-        else:  # classical RK4; stages a, b, c hold the intermediate states
-            _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r0)
-            _linear_derivative(z, r0, m, MiK, MiC, Mi, k1)
-            for i in range(N):
-                a[i] = z[i] + 0.5 * h * k1[i]
-            _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r1)
-            _linear_derivative(a, r1, m, MiK, MiC, Mi, k2)
-            for i in range(N):
-                b[i] = z[i] + 0.5 * h * k2[i]
-            _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r2)
-            _linear_derivative(b, r2, m, MiK, MiC, Mi, k3)
-            for i in range(N):
-                c[i] = z[i] + h * k3[i]
-            _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r3)
-            _linear_derivative(c, r3, m, MiK, MiC, Mi, k4)
-            if advance_tangent:  # RK4 applied to the variational equation, same stages
-                _load_and_cubic_tangent(z, tangent, m, phi_b, veh, ce, cp, d0)
-                _linear_derivative(tangent, d0, m, MiK, MiC, Mi, t1)
-                for i in range(N):
-                    da[i] = tangent[i] + 0.5 * h * t1[i]
-                _load_and_cubic_tangent(a, da, m, phi_b, veh, ce, cp, d1)
-                _linear_derivative(da, d1, m, MiK, MiC, Mi, t2)
-                for i in range(N):
-                    db[i] = tangent[i] + 0.5 * h * t2[i]
-                _load_and_cubic_tangent(b, db, m, phi_b, veh, ce, cp, d2)
-                _linear_derivative(db, d2, m, MiK, MiC, Mi, t3)
-                for i in range(N):
-                    dc[i] = tangent[i] + h * t3[i]
-                _load_and_cubic_tangent(c, dc, m, phi_b, veh, ce, cp, d3)
-                _linear_derivative(dc, d3, m, MiK, MiC, Mi, t4)
-                for i in range(N):
-                    tangent[i] += h / 6.0 * (t1[i] + 2.0 * t2[i] + 2.0 * t3[i] + t4[i])
-            for i in range(N):
-                z[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        else:
+            _rk4_stages(z, tau, h, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, ce, cp,
+                        a, b, c, r0, r1, r2, r3, k1, k2, k3, k4)
+            if advance_tangent:
+                _rk4_tangent(a, b, c, z, tangent, h, m, MiK, MiC, Mi, phi_b, veh, ce, cp,
+                             da, db, dc, d0, d1, d2, d3, t1, t2, t3, t4)
+            _rk4_update(z, h, k1, k2, k3, k4)
         for i in range(m):
             if not abs(z[i]) <= bound:  # also catches NaN
                 info[0] = STATUS_UNBOUNDED

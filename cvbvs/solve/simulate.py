@@ -15,7 +15,8 @@ from typing import Any, Callable
 import numpy as np
 
 from ..model.dimensionless import OVERRIDABLE, Coefficients, coefficients
-from .integrate import METHODS, STATUS_OK, Stepper, integrate_steps, kernel_arguments
+from .integrate import (METHODS, STATUS_OK, Record, Stepper, Tangent, advance,
+                        kernel_arguments)
 from ..model.system import System, assemble, static_equilibrium
 from ..model.profile import Profile, ProfileError, load_profile
 
@@ -230,16 +231,17 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
     dense_start = (n_trans + n_samp - settings.n_dense_periods) * spp
     poincare = np.full((n_samp, z.size), np.nan)
     dense = np.full((n_dense, z.size), np.nan)
-    args = kernel_arguments(system)
-    method = METHODS.index(settings.method)
+    arrays = kernel_arguments(system)
+    record = Record(poincare_start, spp, poincare, dense_start, dstride, dense)
     if settings.lyapunov:
         # a fixed, generic initial perturbation (reproducible; any direction not orthogonal
-        # to the leading Lyapunov vector works)
-        tangent = np.random.default_rng(20161025).standard_normal(z.size)
-        tangent /= np.linalg.norm(tangent)
-        log_growth = np.full(settings.n_lyapunov_max, np.nan)
+        # to the leading Lyapunov vector works), renormalised once per period while sampling
+        vector = np.random.default_rng(20161025).standard_normal(z.size)
+        vector /= np.linalg.norm(vector)
+        tangent = Tangent(vector, poincare_start, spp, np.full(settings.n_lyapunov_max, np.nan))
     else:
-        tangent, log_growth = np.zeros(0), np.zeros(0)
+        tangent = Tangent.none()
+    log_growth = tangent.log_growth
 
     # Chunks only so that a long run can report progress; each chunk is one kernel call.
     n_chunks = 20 if progress is not None else 1
@@ -248,17 +250,16 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
     t_start = time.perf_counter()
     for lo, hi in zip(edges[:-1], edges[1:]):
         # A chunk's last step is recorded again, identically, as the next chunk's first.
-        integrate_steps(z, int(lo), int(hi), h, tau0, system.omega_tau, method, stepper.lin,
-                        *args, poincare_start, spp, poincare, dense_start, dstride, dense,
-                        float(settings.bound), info, tangent, poincare_start, spp, log_growth)
+        advance(z, lo, hi, stepper, tau0, system.omega_tau, arrays, record, tangent,
+                settings.bound, info)
         if info[0] != STATUS_OK:
             break
         if progress is not None:
             progress(hi / total)
     final_state = z.copy()  # the end of the sampled periods, whatever the tangent does next
     if settings.lyapunov and info[0] == STATUS_OK and settings.n_lyapunov_max > n_samp:
-        log_growth = _extend_tangent(z, total, h, tau0, system, stepper, args, settings,
-                                     tangent, log_growth, poincare_start)
+        log_growth = _extend_tangent(z, total, tau0, system, stepper, arrays, settings,
+                                     tangent)
     elif settings.lyapunov and info[0] != STATUS_OK:
         log_growth = log_growth[:n_samp]
     wall = time.perf_counter() - t_start
@@ -276,25 +277,24 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
 
 
 
-def _extend_tangent(z, step, h, tau0, system, stepper, args, settings, tangent, log_growth,
-                    poincare_start) -> np.ndarray:
+def _extend_tangent(z, step, tau0, system, stepper, arrays, settings, tangent: Tangent
+                    ) -> np.ndarray:
     """Advance state and tangent beyond the sampled periods until lambda's interval meets the
-    settings' tolerance or budget; returns the log growths used.  The Poincare and dense
-    arrays given to the kernel are empty: the record stays the sampled periods."""
+    settings' tolerance or budget; returns the log growths used.  Nothing is recorded: the
+    record stays the sampled periods."""
     from ..analysis.lyapunov import extend_until_precise
 
     spp = settings.steps_per_period
     n_samp = settings.sampled_periods
-    empty = np.zeros((0, z.size))
+    log_growth = tangent.log_growth
+    nothing = Record.nothing(z.size)
     info = np.zeros(2, dtype=np.int64)
     done = {"periods": n_samp, "step": step}
 
     def more(k: int) -> np.ndarray:
         lo, hi = done["step"], done["step"] + k * spp
-        integrate_steps(z, int(lo), int(hi), h, tau0, system.omega_tau,
-                        METHODS.index(settings.method), stepper.lin, *args, poincare_start,
-                        spp, empty, poincare_start, spp, empty, float(settings.bound), info,
-                        tangent, poincare_start, spp, log_growth)
+        advance(z, lo, hi, stepper, tau0, system.omega_tau, arrays, nothing, tangent,
+                settings.bound, info)
         first = done["periods"]
         done.update(periods=first + k, step=hi)
         # an unbounded stop leaves the periods not reached NaN, which end the run

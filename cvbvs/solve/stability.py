@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import blocks
 from .integrate import Stepper
 from ..model.system import System, static_equilibrium, tangent_stiffness
 
@@ -66,8 +67,9 @@ def step_matrix(system: System, method: str, steps_per_period: int,
             term = term @ X / k
             G = G + term
         return G
-    lin = Stepper.build(system, h, method).lin
-    E, E2, Q, F1, F2, F3 = lin[3], lin[4], lin[5, :, :m], lin[6, :, :m], lin[7, :, :m], lin[8, :, :m]
+    stepper = Stepper.build(system, h, method)
+    E, E2, Q, F1, F2, F3 = (stepper.block(k) for k in (blocks.E, blocks.E2, blocks.Q, blocks.F1,
+                                                       blocks.F2, blocks.F3))
     R = np.zeros((m, N))  # r(z) = -J q, linearised (the cubic dampers vanish at rest)
     R[:, :m] = -J
     a = E2 + Q @ R
