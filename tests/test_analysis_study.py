@@ -8,7 +8,7 @@ import pytest
 
 xr = pytest.importorskip("xarray")
 
-from cvbvs.analysis.classify import KINDS  # noqa: E402
+from cvbvs.paper.vocabulary import MOTION_KINDS  # noqa: E402
 from cvbvs.analysis.study import ANALYSIS_VARIABLES, analyse_file, analyse_study  # noqa: E402
 from cvbvs.analysis.tables import merge_ranges  # noqa: E402
 
@@ -71,7 +71,7 @@ def test_motions_components_and_attributes(study, tmp_path):
                        a["motion"].attrs["flag_meanings"].split()))
     assert [meaning[c] for c in a["motion"].values] == [
         "period_1", "period_2", "period_4", "chaotic", "period_2", "unbounded"]
-    kinds = [KINDS[k] for k in a["motion_kind"].values]
+    kinds = [MOTION_KINDS[k] for k in a["motion_kind"].values]
     assert kinds == ["periodic"] * 3 + ["chaotic", "periodic", "unbounded"]
     comps = list(a["main_components"].values)
     assert comps[0] == "f, 2f, 3f" and comps[1].startswith("f/2, f, 3f/2")
@@ -86,7 +86,7 @@ def test_motions_components_and_attributes(study, tmp_path):
         assert a[name].attrs["long_name"] == ANALYSIS_VARIABLES[name][0]
         assert "units" in a[name].attrs
     assert a["motion_kind"].attrs["flag_meanings"].split() == [k.replace("-", "_")
-                                                                for k in KINDS]
+                                                                for k in MOTION_KINDS]
     # merges into the study dataset and survives a NetCDF round trip
     merged = study.merge(a)
     path = tmp_path / "analysed.nc"

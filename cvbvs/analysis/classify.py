@@ -93,9 +93,9 @@ from ..paper.vocabulary import (CHAOTIC, MAX_PERIOD, MOTION_KINDS, QUASI_PERIODI
                                 UNBOUNDED, UNDECIDED, flag_word, period_label, period_of)
 from .spectrum import amplitude_spectrum, continuous_floor
 
-#: integer flags of the motion kinds, for datasets (flag_values / flag_meanings)
-KINDS = MOTION_KINDS
-KIND_FLAGS = {k: i for i, k in enumerate(KINDS)}
+#: integer flags of the motion kinds (cvbvs.paper.vocabulary.MOTION_KINDS), for datasets
+#: (flag_values / flag_meanings)
+KIND_FLAGS = {k: i for i, k in enumerate(MOTION_KINDS)}
 
 #: integer codes of the motion labels: k for period-k, fixed codes for the others
 MOTION_CODES = {UNDECIDED: 0, QUASI_PERIODIC: 100, CHAOTIC: 101, TRANSIENT: 102,
@@ -127,7 +127,7 @@ DEFAULTS = dict(max_period=MAX_PERIOD, rtol=1e-3, separation=0.1, scale_floor=1e
 @dataclass
 class Classification:
     motion: str  #: "period-3", "quasi-periodic", "chaotic", "unbounded", "transient", "undecided"
-    kind: str  #: one of KINDS
+    kind: str  #: one of cvbvs.paper.vocabulary.MOTION_KINDS
     period: int  #: k for periodic motion (the candidate k for a transient), else 0
     period_residual: float  #: r_k at that k (non-periodic: the smallest r_k over k)
     best_period: int  #: the k with the smallest whole-window residual
@@ -212,23 +212,12 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
     forcing_frequencies: how many frequencies force the system (the samples are taken at the
         period of the first); 1 for the CVBVS.
     """
-    unknown = set(options) - set(DEFAULTS)
-    if unknown:
-        raise TypeError(f"unknown options {sorted(unknown)}")
-    if isinstance(forcing_frequencies, bool) or not isinstance(forcing_frequencies, int) \
-            or forcing_frequencies < 1:
-        raise ValueError(f"forcing_frequencies: must be an integer >= 1, got "
-                         f"{forcing_frequencies!r}")
-    o = {**DEFAULTS, **options}
+    o = _options(options, forcing_frequencies)
     x = _as_2d(poincare)
     keep = ~np.all(np.isnan(x), axis=0)
     x = x[:, keep]
     n = x.shape[0]
-    lam = np.nan if lyapunov is None else float(lyapunov)
-    low, high = (np.nan, np.nan) if lyapunov_interval is None else \
-        (float(v) for v in lyapunov_interval)
-    sign_known = not (np.isfinite(low) and np.isfinite(high)) or low > 0 or high < 0
-    positive = lam > o["lyap_chaos"] and sign_known  # a chaotic exponent that counts
+    lam, low, high, sign_known, positive = _lyapunov_evidence(lyapunov, lyapunov_interval, o)
     spec_bb = np.nan if spectrum is None else float(spectrum.continuous_fraction)
     spec_label = "" if spectrum is None else spectrum.label()
     base = dict(tolerance=o["rtol"], spectrum_broadband=spec_bb, spectrum_label=spec_label,
@@ -248,21 +237,7 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
     if n < 4:
         return result(UNDECIDED, UNDECIDED, f"only {n} samples")
 
-    if scale is None:
-        if dense is not None:
-            d = _as_2d(dense)[:, keep]
-            scale = np.ptp(d, axis=0)
-            fallback = attractor_scale(x)
-            scale = np.where(scale > 0, scale, fallback)
-        else:
-            scale = attractor_scale(x)
-    else:
-        scale = np.asarray(scale, dtype=float).reshape(-1)
-        if scale.size == keep.size and keep.size != x.shape[1]:
-            scale = scale[keep]
-        scale = np.where(scale > 0, scale, 1.0)
-    scale = np.maximum(scale, o["scale_floor"] * np.max(scale))
-    xs = x / scale
+    xs = x / _attractor_size(x, keep, scale, dense, o["scale_floor"])
 
     kmax = min(o["max_period"], n // 2)
     residuals = [residual(xs, k) for k in range(1, kmax + 1)]
@@ -273,19 +248,7 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
                           f"samples repeat every {k} periods within {o['rtol']:g}",
                           period=k, res=r, best=best, residuals=residuals)
 
-    # transient: does the second half repeat, or does the residual still fall?
-    second = xs[n // 2:]
-    kmax2 = min(o["max_period"], second.shape[0] // 2)
-    half_res = [residual(second, k) for k in range(1, kmax2 + 1)]
-    parts = np.array_split(xs, 4)
-    quarter_res = [[residual(q, k) for q in parts] for k in range(1, kmax2 + 1)]
-    reached = [k for k, r in enumerate(half_res, start=1) if r <= o["rtol"]
-               and (k == 1 or r <= o["separation"] * min(half_res[:k - 1]))]
-    settling = [k for k, q in enumerate(quarter_res, start=1) if _settling(q, o)]
-    kh = reached[0] if reached else settling[0] if settling else (
-        int(np.nanargmin(half_res)) + 1 if half_res else best)
-    half = half_res[kh - 1] if half_res else np.nan
-    quarters = quarter_res[kh - 1] if quarter_res else []
+    reached, settling, kh, half, quarters = _transient_evidence(xs, best, o)
     common = dict(res=residuals[best - 1], best=best, residuals=residuals, half=half,
                   quarters=quarters)
     if reached:
@@ -299,18 +262,11 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
                       f"{quarters[-1]:.3g} over the four quarters)", period=kh, **common)
 
     # bounded, not periodic: quasi-periodic or chaotic
-    if n >= o["min_spectrum_samples"]:
-        pbb = sequence_broadband(xs, o["floor_window"])
-        broadband = pbb > o["poincare_threshold"]
-        how = f"Poincare-sequence continuous fraction {pbb:.3g}"
-    elif spectrum is not None and spectrum.periods >= o["min_spectrum_periods"]:
-        pbb = np.nan
-        broadband = bool(spectrum.broadband)
-        how = f"dense-spectrum continuous fraction {spec_bb:.3g} (too few samples for the " \
-              "Poincare-sequence spectrum)"
-    else:
+    evidence = _broadband_evidence(xs, spectrum, spec_bb, o)
+    if evidence is None:
         return result(UNDECIDED, UNDECIDED, f"not periodic up to {kmax}; {n} samples and "
                       "the dense record are too short for a spectrum", **common)
+    pbb, broadband, how = evidence
     common.update(pbb=pbb)
     if np.isfinite(lam) and lam > o["lyap_chaos"] and not sign_known:
         return result(UNDECIDED, UNDECIDED, f"lambda = {lam:.3g} per period > "
@@ -321,6 +277,35 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
                       f"{o['lyap_chaos']:g}; {how}", **common)
     if forcing_frequencies > 1:
         return _several_forcings(xs, lam, broadband, how, o, result, common)
+    return _bounded_verdict(lam, broadband, how, kmax, o, result, common)
+
+
+def _options(options: dict, forcing_frequencies) -> dict:
+    """The thresholds (:data:`DEFAULTS` with ``options``), after checking the arguments."""
+    unknown = set(options) - set(DEFAULTS)
+    if unknown:
+        raise TypeError(f"unknown options {sorted(unknown)}")
+    if isinstance(forcing_frequencies, bool) or not isinstance(forcing_frequencies, int) \
+            or forcing_frequencies < 1:
+        raise ValueError(f"forcing_frequencies: must be an integer >= 1, got "
+                         f"{forcing_frequencies!r}")
+    return {**DEFAULTS, **options}
+
+
+def _lyapunov_evidence(lyapunov, lyapunov_interval, o):
+    """(lambda or NaN, interval low, high, is its sign known?, a chaotic lambda that counts?)"""
+    lam = np.nan if lyapunov is None else float(lyapunov)
+    low, high = (np.nan, np.nan) if lyapunov_interval is None else \
+        (float(v) for v in lyapunov_interval)
+    sign_known = not (np.isfinite(low) and np.isfinite(high)) or low > 0 or high < 0
+    positive = lam > o["lyap_chaos"] and sign_known  # a chaotic exponent that counts
+    return lam, low, high, sign_known, positive
+
+
+def _bounded_verdict(lam, broadband: bool, how: str, kmax: int, o, result, common
+                     ) -> Classification:
+    """Bounded, not periodic, lambda not chaotic, one forcing: quasi-periodic, chaotic (by the
+    spectrum, without lambda) or undecided."""
     if np.isfinite(lam):
         if abs(lam) <= o["lyap_zero"] and not broadband:
             return result(QUASI_PERIODIC, QUASI_PERIODIC, f"lambda = {lam:.3g} ~ 0 and "
@@ -336,6 +321,60 @@ def classify(poincare, *, scale=None, dense=None, status: int = 0, lyapunov: flo
                       **common)
     return result(QUASI_PERIODIC, QUASI_PERIODIC,
                   f"not periodic up to {kmax}; discrete spectrum: {how}", **common)
+
+
+def _attractor_size(x, keep, scale, dense, scale_floor: float) -> np.ndarray:
+    """Per-column size that scales the samples: ``scale`` if given, else the range of the
+    dense record, else :func:`attractor_scale`; floored at ``scale_floor`` x the largest."""
+    if scale is None:
+        if dense is not None:
+            d = _as_2d(dense)[:, keep]
+            scale = np.ptp(d, axis=0)
+            fallback = attractor_scale(x)
+            scale = np.where(scale > 0, scale, fallback)
+        else:
+            scale = attractor_scale(x)
+    else:
+        scale = np.asarray(scale, dtype=float).reshape(-1)
+        if scale.size == keep.size and keep.size != x.shape[1]:
+            scale = scale[keep]
+        scale = np.where(scale > 0, scale, 1.0)
+    return np.maximum(scale, scale_floor * np.max(scale))
+
+
+def _transient_evidence(xs, best: int, o):
+    """Transient: does the second half repeat, or does the residual still fall?
+
+    Returns (periods reached in the second half, periods whose residual falls over the four
+    quarters, the k reported, its second-half residual, its quarter residuals)."""
+    n = xs.shape[0]
+    second = xs[n // 2:]
+    kmax2 = min(o["max_period"], second.shape[0] // 2)
+    half_res = [residual(second, k) for k in range(1, kmax2 + 1)]
+    parts = np.array_split(xs, 4)
+    quarter_res = [[residual(q, k) for q in parts] for k in range(1, kmax2 + 1)]
+    reached = [k for k, r in enumerate(half_res, start=1) if r <= o["rtol"]
+               and (k == 1 or r <= o["separation"] * min(half_res[:k - 1]))]
+    settling = [k for k, q in enumerate(quarter_res, start=1) if _settling(q, o)]
+    kh = reached[0] if reached else settling[0] if settling else (
+        int(np.nanargmin(half_res)) + 1 if half_res else best)
+    half = half_res[kh - 1] if half_res else np.nan
+    quarters = quarter_res[kh - 1] if quarter_res else []
+    return reached, settling, kh, half, quarters
+
+
+def _broadband_evidence(xs, spectrum, spec_bb: float, o):
+    """(Poincare-sequence continuous fraction or NaN, broadband?, how it was decided) from the
+    sample sequence if long enough, else from the dense spectrum; None if neither suffices."""
+    if xs.shape[0] >= o["min_spectrum_samples"]:
+        pbb = sequence_broadband(xs, o["floor_window"])
+        return pbb, pbb > o["poincare_threshold"], \
+            f"Poincare-sequence continuous fraction {pbb:.3g}"
+    if spectrum is not None and spectrum.periods >= o["min_spectrum_periods"]:
+        return np.nan, bool(spectrum.broadband), \
+            f"dense-spectrum continuous fraction {spec_bb:.3g} (too few samples for the " \
+            "Poincare-sequence spectrum)"
+    return None
 
 
 def _several_forcings(xs, lam, broadband, how, o, result, common) -> Classification:

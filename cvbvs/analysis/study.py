@@ -33,9 +33,9 @@ import json
 
 import numpy as np
 
-from ..paper.vocabulary import flag_word
+from ..paper.vocabulary import MOTION_KINDS, flag_word
 from .classify import DEFAULTS as CLASSIFY_DEFAULTS
-from .classify import KINDS, classify, motion_flags
+from .classify import classify, motion_flags
 from .lyapunov import from_log_growth
 from .spectrum import DEFAULTS as SPECTRUM_DEFAULTS
 from .spectrum import frequency_components
@@ -80,12 +80,10 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
                   spectrum_options: dict | None = None,
                   classify_options: dict | None = None):
     """Per-value analysis of a study dataset; returns an xarray Dataset along its parameter."""
-    import xarray as xr
-
     parameter = ds.attrs.get("parameter") or next(d for d in ds["status"].dims)
     settings = json.loads(ds.attrs["settings"]) if "settings" in ds.attrs else {}
     s = int(settings.get("dense_per_period", 0))
-    spec_opts = dict(spectrum_options or {})
+    spectrum_opts = dict(spectrum_options or {})
     cls_opts = dict(classify_options or {})
     all_dofs = [str(d) for d in ds["dof"].values]
     dofs = list(dofs) if dofs is not None else all_dofs
@@ -96,10 +94,10 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
         lyapunov = ds[LYAPUNOV_VARIABLE].values
     lyap = np.full(n, np.nan) if lyapunov is None else np.asarray(lyapunov, float).reshape(n)
 
-    pd_ = ds["poincare_displacement"].sel(dof=dofs).values
-    pv_ = ds["poincare_velocity"].sel(dof=dofs).values
-    dd_ = ds["displacement"].sel(dof=dofs).values
-    dv_ = ds["velocity"].sel(dof=dofs).values
+    poincare_displacement = ds["poincare_displacement"].sel(dof=dofs).values
+    poincare_velocity = ds["poincare_velocity"].sel(dof=dofs).values
+    dense_displacement = ds["displacement"].sel(dof=dofs).values
+    dense_velocity = ds["velocity"].sel(dof=dofs).values
     comp = ds["displacement"].sel(dof=component_dof).values
     status = ds["status"].values
 
@@ -111,48 +109,78 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
 
     out = {k: [] for k in ANALYSIS_VARIABLES}
     for i in range(n):
-        g = growth[i, :used[i]] if growth is not None else np.zeros(0)
-        if g.size >= 2 and np.all(np.isfinite(g)):
-            lr = from_log_growth(g, 1.0)  # one renormalisation per forcing period
-            out["lyapunov_drift"].append(lr.drift)
-            out["lyapunov_converged"].append(int(lr.converged))
-        else:
-            out["lyapunov_drift"].append(np.nan)
-            out["lyapunov_converged"].append(-1)
+        row = _lyapunov_convergence(growth[i, :used[i]] if growth is not None else np.zeros(0))
         rec = comp[i]
-        spec = None
+        spectrum = None
         if status[i] == 0 and s > 0 and np.all(np.isfinite(rec)):
-            spec = frequency_components(rec, s, **spec_opts)
-        c = classify(np.concatenate([pd_[i], pv_[i]], axis=1),
-                     dense=np.concatenate([dd_[i], dv_[i]], axis=1), status=int(status[i]),
-                     lyapunov=None if np.isnan(lyap[i]) else lyap[i],
-                     lyapunov_interval=tuple(interval[i]), spectrum=spec,
+            spectrum = frequency_components(rec, s, **spectrum_opts)
+        c = classify(np.concatenate([poincare_displacement[i], poincare_velocity[i]], axis=1),
+                     dense=np.concatenate([dense_displacement[i], dense_velocity[i]], axis=1),
+                     status=int(status[i]), lyapunov=None if np.isnan(lyap[i]) else lyap[i],
+                     lyapunov_interval=tuple(interval[i]), spectrum=spectrum,
                      **cls_opts)
-        out["motion"].append(c.code)
-        out["motion_label"].append(c.motion)
-        out["motion_kind"].append(c.flag)
-        out["motion_period"].append(c.period)
-        out["period_residual"].append(c.period_residual)
-        out["second_half_residual"].append(c.second_half_residual)
-        out["poincare_broadband"].append(c.poincare_broadband)
-        out["classification_reason"].append(c.reason)
-        if spec is None:
-            out["main_components"].append("unbounded" if c.kind == "unbounded" else "")
-            for k in ("spectrum_continuous_fraction", "spectral_flatness", "dominant_ratio"):
-                out[k].append(np.nan)
-            out["spectrum_broadband"].append(-1)
-            out["n_peaks"].append(0)
-            out["n_irrational_peaks"].append(0)
-        else:
-            out["main_components"].append(spec.label())
-            out["spectrum_continuous_fraction"].append(spec.continuous_fraction)
-            out["spectral_flatness"].append(spec.flatness)
-            out["spectrum_broadband"].append(int(spec.broadband))
-            out["n_peaks"].append(len(spec.peaks))
-            out["n_irrational_peaks"].append(len(spec.irrational))
-            top = max(spec.peaks, key=lambda p: p.amplitude) if spec.peaks else None
-            out["dominant_ratio"].append(top.ratio if top else np.nan)
-        out[LYAPUNOV_VARIABLE].append(lyap[i])
+        row.update(_classification_row(c))
+        row.update(_spectrum_row(spectrum, c))
+        row[LYAPUNOV_VARIABLE] = lyap[i]
+        for k, v in row.items():
+            out[k].append(v)
+
+    res = _encode(out, ds, parameter, values,
+                  keep_lyapunov=not (lyapunov is None or from_dataset),
+                  keep_growth=growth is not None)
+    _add_flags(res, cls_opts)
+    res["main_components"].attrs["dof"] = component_dof
+    res.attrs.update({
+        "parameter": parameter,
+        "omega": float(ds.attrs.get("omega", np.nan)),
+        "analysis_component_dof": component_dof,
+        "analysis_classification_dofs": json.dumps(dofs),
+        "analysis_classify_settings": json.dumps({**CLASSIFY_DEFAULTS, **cls_opts}),
+        "analysis_spectrum_settings": json.dumps({**SPECTRUM_DEFAULTS, **spectrum_opts}),
+        "analysis_lyapunov_source": ("none" if not np.any(np.isfinite(lyap)) else
+                                     LYAPUNOV_VARIABLE if from_dataset else "argument"),
+    })
+    return res
+
+
+def _lyapunov_convergence(g: np.ndarray) -> dict:
+    """The drift diagnostic of one value's log growths (none for fewer than two)."""
+    if g.size >= 2 and np.all(np.isfinite(g)):
+        lr = from_log_growth(g, 1.0)  # one renormalisation per forcing period
+        return {"lyapunov_drift": lr.drift, "lyapunov_converged": int(lr.converged)}
+    return {"lyapunov_drift": np.nan, "lyapunov_converged": -1}
+
+
+def _classification_row(c) -> dict:
+    return {"motion": c.code, "motion_label": c.motion, "motion_kind": c.flag,
+            "motion_period": c.period, "period_residual": c.period_residual,
+            "second_half_residual": c.second_half_residual,
+            "poincare_broadband": c.poincare_broadband, "classification_reason": c.reason}
+
+
+def _spectrum_row(spectrum, c) -> dict:
+    """The spectrum's variables of one value (the placeholders when there is none)."""
+    if spectrum is None:
+        return {"main_components": "unbounded" if c.kind == "unbounded" else "",
+                "spectrum_continuous_fraction": np.nan, "spectral_flatness": np.nan,
+                "dominant_ratio": np.nan, "spectrum_broadband": -1, "n_peaks": 0,
+                "n_irrational_peaks": 0}
+    top = max(spectrum.peaks, key=lambda p: p.amplitude) if spectrum.peaks else None
+    return {"main_components": spectrum.label(),
+            "spectrum_continuous_fraction": spectrum.continuous_fraction,
+            "spectral_flatness": spectrum.flatness,
+            "spectrum_broadband": int(spectrum.broadband), "n_peaks": len(spectrum.peaks),
+            "n_irrational_peaks": len(spectrum.irrational),
+            "dominant_ratio": top.ratio if top else np.nan}
+
+
+def _encode(out: dict, ds, parameter: str, values, *, keep_lyapunov: bool, keep_growth: bool):
+    """The per-value lists as typed variables along ``parameter``, with long_name and units.
+
+    ``lyapunov_per_period`` only if it came from an argument (else it is nothing or already in
+    the study dataset); the other ``lyapunov_*`` only when there were log growths.
+    """
+    import xarray as xr
 
     dtypes = {"motion": np.int16, "motion_kind": np.int8, "lyapunov_converged": np.int8,
               "motion_period": np.int16, "spectrum_broadband": np.int8, "n_peaks": np.int16,
@@ -160,9 +188,9 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
     strings = ("motion_label", "classification_reason", "main_components")
     data = {}
     for k, v in out.items():
-        if k == LYAPUNOV_VARIABLE and (lyapunov is None or from_dataset):
-            continue  # nothing used, or already in the study dataset
-        if k.startswith("lyapunov_") and k != LYAPUNOV_VARIABLE and growth is None:
+        if k == LYAPUNOV_VARIABLE and not keep_lyapunov:
+            continue
+        if k.startswith("lyapunov_") and k != LYAPUNOV_VARIABLE and not keep_growth:
             continue
         arr = np.array(v, dtype=object) if k in strings else np.array(v, dtype=dtypes.get(k,
                                                                                        float))
@@ -172,13 +200,18 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
         long_name, units = ANALYSIS_VARIABLES[k]
         res[k].attrs.update(long_name=long_name, units=units)
     res[parameter].attrs.update(ds[parameter].attrs)
+    return res
+
+
+def _add_flags(res, cls_opts: dict) -> None:
+    """CF flag_values / flag_meanings of the coded variables, and the period tolerance."""
     codes, meanings = motion_flags(int(cls_opts.get("max_period",
                                                     CLASSIFY_DEFAULTS["max_period"])))
     res["motion"].attrs.update(flag_values=np.array(codes, dtype=np.int16),
                                flag_meanings=meanings)
     res["motion_kind"].attrs.update(
-        flag_values=np.arange(len(KINDS), dtype=np.int8),
-        flag_meanings=" ".join(flag_word(k) for k in KINDS))
+        flag_values=np.arange(len(MOTION_KINDS), dtype=np.int8),
+        flag_meanings=" ".join(flag_word(k) for k in MOTION_KINDS))
     res["spectrum_broadband"].attrs.update(flag_values=np.array([-1, 0, 1], dtype=np.int8),
                                            flag_meanings="no_spectrum discrete continuous")
     if "lyapunov_converged" in res:
@@ -187,18 +220,6 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
             flag_meanings="no_estimate not_converged converged")
     res["period_residual"].attrs["tolerance"] = float(
         cls_opts.get("rtol", CLASSIFY_DEFAULTS["rtol"]))
-    res["main_components"].attrs["dof"] = component_dof
-    res.attrs.update({
-        "parameter": parameter,
-        "omega": float(ds.attrs.get("omega", np.nan)),
-        "analysis_component_dof": component_dof,
-        "analysis_classification_dofs": json.dumps(dofs),
-        "analysis_classify_settings": json.dumps({**CLASSIFY_DEFAULTS, **cls_opts}),
-        "analysis_spectrum_settings": json.dumps({**SPECTRUM_DEFAULTS, **spec_opts}),
-        "analysis_lyapunov_source": ("none" if not np.any(np.isfinite(lyap)) else
-                                     LYAPUNOV_VARIABLE if from_dataset else "argument"),
-    })
-    return res
 
 
 def analyse_file(path, **kwargs):
