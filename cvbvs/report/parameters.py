@@ -264,9 +264,5 @@ def write_parameters(path: str | Path, studies: Mapping[str, Mapping[str, Any]])
     return path
 
 
-def load_parameters(path: str | Path) -> dict[str, Any]:
-    return json.loads(Path(path).read_text(encoding="utf-8"))
-
-
 def finite(x: Any) -> bool:
     return isinstance(x, (int, float)) and math.isfinite(x)

@@ -23,7 +23,11 @@ rule parameters:
 
 
 rule book:
-    """Assemble the book sources (results/book/src) and build the HTML; warnings are errors."""
+    """Assemble the book sources (results/book/src) and build the HTML; warnings are errors.
+
+    ``--results results`` stays: the book reads the datasets, tables and figures of the
+    configured studies by their place in the results tree (cvbvs.report.bookdata), the files
+    listed as inputs here; parameters and claims are handed over as files."""
     conda:
         ENV
     input:
@@ -44,7 +48,7 @@ rule book:
         """
         (rm -rf results/book/_build \
          && python -m cvbvs.report assemble --results results --book $(dirname {input.config:q}) \
-              --claims {input.claims:q} --out results/book/src \
+              --parameters {input.parameters:q} --claims {input.claims:q} --out results/book/src \
          && jupyter-book build results/book/src --path-output results/book -W -n --keep-going \
         ) > {log} 2>&1
         """
