@@ -52,71 +52,90 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     records = [records[i] for i in order]
     values = [values[i] for i in order]
     n_max = max(meta["coefficients"]["n_modes"] for _, meta in records)
-    m_max = n_max + 2
 
-    def stack(name, split):  # split: "q" or "v" half of the state
-        out = []
-        for arrays, meta in records:
-            z = arrays[name]
-            m = meta["coefficients"]["n_modes"] + 2
-            part = z[:, :m] if split == "q" else z[:, m:]
-            padded = np.full((z.shape[0], m_max), np.nan)
-            padded[:, :m] = part
-            out.append(padded)
-        return np.stack(out)
-
-    def per_value(key):
-        return np.array([meta[key] for _, meta in records], dtype=float)
-
-    q_dense = stack("dense", "q")
+    q_dense = _stack(records, "dense", "q", n_max + 2)
     growth, lyapunov = lyapunov_variables(parameter, [a["log_growth"] for a, _ in records],
                                           records[0][1]["settings"])
+    with np.errstate(all="ignore"):
+        ds = xr.Dataset(_data_variables(records, parameter, n_max, q_dense, growth, lyapunov),
+                        coords=_coordinates(records, parameter, np.array(values), n_max,
+                                            q_dense, growth))
+    _describe(ds, parameter)
+    ds.attrs.update(_global_attributes(records, parameter, study))
+    return ds
+
+
+def _stack(records, name: str, split: str, m_max: int) -> np.ndarray:
+    """The records' ``name`` arrays, q ("q") or q' ("v") half, NaN-padded to m_max columns."""
+    out = []
+    for arrays, meta in records:
+        z = arrays[name]
+        m = meta["coefficients"]["n_modes"] + 2
+        part = z[:, :m] if split == "q" else z[:, m:]
+        padded = np.full((z.shape[0], m_max), np.nan)
+        padded[:, :m] = part
+        out.append(padded)
+    return np.stack(out)
+
+
+def _per_value(records, key: str) -> np.ndarray:
+    return np.array([meta[key] for _, meta in records], dtype=float)
+
+
+def _data_variables(records, parameter: str, n_max: int, q_dense, growth, lyapunov) -> dict:
+    """The study dataset's data variables (dims, values), in the file's order."""
+    m_max = n_max + 2
     ok = np.array([meta["status"] == "ok" for _, meta in records])
-    x = np.array(values)
     coeffs = [meta["coefficients"] for _, meta in records]
     phi = {loc: np.stack([_modes_at(c, loc, n_max) for c in coeffs]) for loc in
            ("midspan", "vehicle", "exciter")}
     n_modes = [c["n_modes"] for c in coeffs]
-    with np.errstate(all="ignore"):
-        ds = xr.Dataset(
-            {
-                "poincare_displacement": ((parameter, "period", "dof"), stack("poincare", "q")),
-                "poincare_velocity": ((parameter, "period", "dof"), stack("poincare", "v")),
-                "displacement": ((parameter, "time", "dof"), q_dense),
-                "velocity": ((parameter, "time", "dof"), stack("dense", "v")),
-                "yb_midspan": ((parameter, "time"), _modal_sum(q_dense, phi["midspan"], n_modes)),
-                "yb_vehicle": ((parameter, "time"), _modal_sum(q_dense, phi["vehicle"], n_modes)),
-                "yb_exciter": ((parameter, "time"), _modal_sum(q_dense, phi["exciter"], n_modes)),
-                "q_static": ((parameter, "dof"), np.stack([
-                    np.pad(a["q_static"], (0, m_max - a["q_static"].size),
-                           constant_values=np.nan) for a, _ in records])),
-                "status": (parameter, np.where(ok, 0, 1).astype(np.int8)),
-                "stopped_at_period": (parameter, np.array(
-                    [np.nan if m["stopped_at_period"] is None else m["stopped_at_period"]
-                     for _, m in records])),
-                "continued_from": (parameter, np.array(
-                    [np.nan if m.get("continued_from") is None else m["continued_from"][parameter]
-                     for _, m in records], dtype=float)),
-                "omega_tau": (parameter, per_value("omega_tau")),
-                "displacement_min": ((parameter, "dof"), np.nanmin(q_dense, axis=1)),
-                "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
-                "lyapunov_log_growth": ((parameter, "lyapunov_period"), growth),
-                **lyapunov,
-                "lyapunov_per_tau": (parameter, lyapunov["lyapunov_per_period"][1]
-                                     * per_value("omega_tau") / (2 * np.pi)),
-            },
-            coords={
-                parameter: (parameter, x),
-                "dof": ("dof", dof_names(n_max)),
-                "period": ("period", np.arange(records[0][0]["poincare"].shape[0])),
-                "lyapunov_period": ("lyapunov_period", np.arange(growth.shape[1])),
-                "time": ("time", np.arange(q_dense.shape[1])),
-                "poincare_time": ((parameter, "period"),
-                                  np.stack([a["poincare_time"] for a, _ in records])),
-                "dense_time": ((parameter, "time"),
-                               np.stack([a["dense_time"] for a, _ in records])),
-            },
-        )
+    return {
+        "poincare_displacement": ((parameter, "period", "dof"),
+                                  _stack(records, "poincare", "q", m_max)),
+        "poincare_velocity": ((parameter, "period", "dof"),
+                              _stack(records, "poincare", "v", m_max)),
+        "displacement": ((parameter, "time", "dof"), q_dense),
+        "velocity": ((parameter, "time", "dof"), _stack(records, "dense", "v", m_max)),
+        "yb_midspan": ((parameter, "time"), _modal_sum(q_dense, phi["midspan"], n_modes)),
+        "yb_vehicle": ((parameter, "time"), _modal_sum(q_dense, phi["vehicle"], n_modes)),
+        "yb_exciter": ((parameter, "time"), _modal_sum(q_dense, phi["exciter"], n_modes)),
+        "q_static": ((parameter, "dof"), np.stack([
+            np.pad(a["q_static"], (0, m_max - a["q_static"].size),
+                   constant_values=np.nan) for a, _ in records])),
+        "status": (parameter, np.where(ok, 0, 1).astype(np.int8)),
+        "stopped_at_period": (parameter, np.array(
+            [np.nan if m["stopped_at_period"] is None else m["stopped_at_period"]
+             for _, m in records])),
+        "continued_from": (parameter, np.array(
+            [np.nan if m.get("continued_from") is None else m["continued_from"][parameter]
+             for _, m in records], dtype=float)),
+        "omega_tau": (parameter, _per_value(records, "omega_tau")),
+        "displacement_min": ((parameter, "dof"), np.nanmin(q_dense, axis=1)),
+        "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
+        "lyapunov_log_growth": ((parameter, "lyapunov_period"), growth),
+        **lyapunov,
+        "lyapunov_per_tau": (parameter, lyapunov["lyapunov_per_period"][1]
+                             * _per_value(records, "omega_tau") / (2 * np.pi)),
+    }
+
+
+def _coordinates(records, parameter: str, x, n_max: int, q_dense, growth) -> dict:
+    return {
+        parameter: (parameter, x),
+        "dof": ("dof", dof_names(n_max)),
+        "period": ("period", np.arange(records[0][0]["poincare"].shape[0])),
+        "lyapunov_period": ("lyapunov_period", np.arange(growth.shape[1])),
+        "time": ("time", np.arange(q_dense.shape[1])),
+        "poincare_time": ((parameter, "period"),
+                          np.stack([a["poincare_time"] for a, _ in records])),
+        "dense_time": ((parameter, "time"),
+                       np.stack([a["dense_time"] for a, _ in records])),
+    }
+
+
+def _describe(ds, parameter: str) -> None:
+    """long_name, units and flags of every variable; compression of the padded log growth."""
     for name in ds.variables:
         if name in VARIABLES:
             ds[name].attrs.update(_attrs(name))
@@ -132,8 +151,11 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     _lyapunov_attributes(ds)
     # padded to the longest run (up to lyapunov_max_periods): mostly NaN, which compresses
     ds["lyapunov_log_growth"].encoding.update(zlib=True, complevel=4)
+
+
+def _global_attributes(records, parameter: str, study: dict[str, Any]) -> dict:
     first = records[0][1]
-    ds.attrs.update({
+    return {
         "title": f"cvbvs study {study.get('name', '')}: {parameter} sweep",
         "Conventions": "CF-1.8",
         "study": json.dumps(study),
@@ -144,10 +166,9 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
         "coefficients_first_value": json.dumps(first["coefficients"]),
         # wall time, per value in the order of the coordinate: an attribute, not a data
         # variable, because it differs between identical runs (the data must not)
-        "kernel_seconds": per_value("kernel_seconds"),
+        "kernel_seconds": _per_value(records, "kernel_seconds"),
         **provenance(),
-    })
-    return ds
+    }
 
 
 def _modes_at(coeffs: dict[str, Any], where: str, n_max: int) -> np.ndarray:
