@@ -383,7 +383,70 @@ def part_b_profile(name: str, quick: bool) -> dict:
     print("oscillation ranges (sampled periods): q " + " ".join(f"{x:.2e}" for x in scale[:m])
           + " | q' " + " ".join(f"{x:.2e}" for x in scale[m:]))
 
-    # --- cvbvs: halve the step until the samples change by < TOL
+    spp_conv, ref = _converged_steps(system, total, sampled, scale, quick)
+    t_cv = _time_cvbvs(system, n_tr, n_s, spp_conv, quick)
+
+    # --- scipy
+    jac = analytic_jacobian(system)
+    print(f"  analytic Jacobian vs central differences of System.rhs: rel. diff "
+          f"{check_jacobian(system, jac, ref[n_tr - 1]):.1e}")
+    if quick:
+        n_start, n_attr, cap = 1, 1, 8.0
+        configs = [c for c in SCIPY_CONFIGS if c[0] in ("LSODA+jac", "DOP853")]
+        rtols = (1e-8, 1e-10, 1e-12)
+    elif name == "literal":
+        n_start, n_attr, cap = 2, 2, 25.0
+        configs, rtols = SCIPY_CONFIGS, RTOLS
+    else:
+        n_start, n_attr, cap = 10, 10, 20.0
+        configs, rtols = SCIPY_CONFIGS, RTOLS
+    runs = _ScipyWindows(system, jac, scale, ref, n_tr, n_start, n_attr, total, cap)
+    print(f"  scipy on System.rhs; windows: {n_start} periods from the static equilibrium "
+          f"(start) and {n_attr} periods from cvbvs's state at period {n_tr} (attractor);")
+    print(f"  pass = attractor-window samples within {TOL:g} of cvbvs's converged ones; "
+          f"est. {total} = t_start + ({total} - {n_start}) x t_attr / {n_attr}  "
+          f"[scaled linearly by periods]")
+    print(f"  {'config':>13} {'rtol':>7} {'err attr':>9} {'ms/period':>9} {'fev/per':>8} "
+          f"{'err start':>9} {'ms/period':>9} {'est. s':>8}")
+
+    passing = _passing_configurations(runs, configs, rtols)
+    if not passing:
+        print("  no scipy configuration reached the tolerance")
+        return dict(name=name, spp=spp_conv, t_cvbvs=t_cv, t_scipy=float("nan"),
+                    speedup=float("nan"), speedup_nb=float("nan"))
+    best = min(passing, key=lambda c: c["est"])
+    # re-time the best configuration's attractor window (noisy machine: min of 3)
+    for _ in range(1 if quick else 2):
+        r = runs.attempt(best["label"], best["method"], best["use_jac"], best["rtol"],
+                         system.rhs, None)
+        best["t_attr"] = min(best["t_attr"], r["t_attr"])
+    best["est"] = best["t_start"] + (total - n_start) * best["t_attr"] / n_attr
+    print(f"  best scipy configuration: {best['label']} rtol {best['rtol']:.1e}: est. "
+          f"{best['est']:.1f} s for {total} periods (scaled from {n_start} + {n_attr} periods)")
+    t_scipy, how = best["est"], "scaled"
+
+    # --- diagnostic (full mode): the full run of the best configuration
+    if name == "diagnostic" and not quick:
+        full = _full_run(runs, best, system.rhs, sampled, "")
+        if full is not None:
+            t_scipy, how = full, "full run"
+        else:
+            print("  the full run did not reach the tolerance; keeping the scaled estimate "
+                  "(favourable to scipy)")
+
+    speedup = t_scipy / t_cv
+    print(f"  speedup_vs_scipy ({name}, System.rhs, {how}): {t_scipy:.2f} s / "
+          f"{t_cv * 1e3:.1f} ms = {speedup:.0f}")
+
+    t_nb = _numba_baseline(runs, passing, name, quick, sampled, t_cv)
+    return dict(name=name, spp=spp_conv, t_cvbvs=t_cv, t_scipy=t_scipy, how=how,
+                speedup=speedup, t_nb=t_nb, speedup_nb=t_nb / t_cv, best=best)
+
+
+def _converged_steps(system, total: int, sampled: slice, scale, quick: bool):
+    """cvbvs: halve the step until the Poincare samples change by < TOL.  Returns (the
+    chosen steps per period, the samples of the finest run: the reference)."""
+    m = system.m
     grid = [128 * 2**k for k in range(8 if not quick else 6)]
     S, changes = {}, {}
     spp_conv = None
@@ -406,8 +469,12 @@ def part_b_profile(name: str, quick: bool) -> dict:
     err_conv = rel_error(S[spp_conv][sampled], ref[sampled], scale, m)
     print(f"  chosen spp = {spp_conv} (change on halving {changes[spp_conv]:.1e}); its samples "
           f"differ from spp {spp_ref}'s by {err_conv:.1e}")
+    return spp_conv, ref
 
-    st = RunSettings(transient_periods=n_tr, sampled_periods=n_s, steps_per_period=spp_conv)
+
+def _time_cvbvs(system, n_tr: int, n_s: int, spp: int, quick: bool) -> float:
+    """cvbvs run() end to end at ``spp`` (set-up included): the minimum of 7 (3 quick)."""
+    st = RunSettings(transient_periods=n_tr, sampled_periods=n_s, steps_per_period=spp)
     run(system, st)
     tt, tk = [], []
     for _ in range(3 if quick else 7):
@@ -419,52 +486,44 @@ def part_b_profile(name: str, quick: bool) -> dict:
     print(f"  cvbvs run() end to end: {t_cv * 1e3:.1f} ms (median {statistics.median(tt) * 1e3:.1f}"
           f"), kernel {min(tk) * 1e3:.1f} ms, {res.steps} steps, "
           f"{min(tk) / res.steps * 1e6:.3f} us/step")
+    return t_cv
 
-    # --- scipy
-    jac = analytic_jacobian(system)
-    z0 = static_state(system)
-    print(f"  analytic Jacobian vs central differences of System.rhs: rel. diff "
-          f"{check_jacobian(system, jac, ref[n_tr - 1]):.1e}")
-    if quick:
-        n_start, n_attr, cap = 1, 1, 8.0
-        configs = [c for c in SCIPY_CONFIGS if c[0] in ("LSODA+jac", "DOP853")]
-        rtols = (1e-8, 1e-10, 1e-12)
-    elif name == "literal":
-        n_start, n_attr, cap = 2, 2, 25.0
-        configs, rtols = SCIPY_CONFIGS, RTOLS
-    else:
-        n_start, n_attr, cap = 10, 10, 20.0
-        configs, rtols = SCIPY_CONFIGS, RTOLS
-    z_attr = ref[n_tr - 1]  # state at the end of period n_tr
-    ref_attr = ref[n_tr:n_tr + n_attr]
-    ref_start = ref[:n_start]
-    print(f"  scipy on System.rhs; windows: {n_start} periods from the static equilibrium "
-          f"(start) and {n_attr} periods from cvbvs's state at period {n_tr} (attractor);")
-    print(f"  pass = attractor-window samples within {TOL:g} of cvbvs's converged ones; "
-          f"est. {total} = t_start + ({total} - {n_start}) x t_attr / {n_attr}  "
-          f"[scaled linearly by periods]")
-    print(f"  {'config':>13} {'rtol':>7} {'err attr':>9} {'ms/period':>9} {'fev/per':>8} "
-          f"{'err start':>9} {'ms/period':>9} {'est. s':>8}")
 
-    def attempt(label, method, use_jac, rtol, fun, deadline):
-        atol = rtol * scale
-        J = jac if use_jac else None
-        Pa, _, ta, nfa = scipy_samples(fun, system, z_attr, n_tr, n_attr, method, rtol, atol,
-                                       jac=J, deadline=deadline)
-        ea = rel_error(Pa, ref_attr, scale, m)
+class _ScipyWindows:
+    """solve_ivp on the two windows of part (b), checked against cvbvs's reference samples:
+    the attractor window (``n_attr`` periods from cvbvs's state at period ``n_tr``) and the
+    start window (``n_start`` periods from the static equilibrium)."""
+
+    def __init__(self, system, jac, scale, ref, n_tr, n_start, n_attr, total, cap):
+        self.system, self.jac, self.scale, self.ref = system, jac, scale, ref
+        self.n_tr, self.n_start, self.n_attr, self.total, self.cap = (n_tr, n_start, n_attr,
+                                                                      total, cap)
+        self.z0 = static_state(system)
+        self.z_attr = ref[n_tr - 1]  # state at the end of period n_tr
+        self.ref_attr = ref[n_tr:n_tr + n_attr]
+        self.ref_start = ref[:n_start]
+
+    def attempt(self, label, method, use_jac, rtol, fun, deadline):
+        atol = rtol * self.scale
+        J = self.jac if use_jac else None
+        Pa, _, ta, nfa = scipy_samples(fun, self.system, self.z_attr, self.n_tr, self.n_attr,
+                                       method, rtol, atol, jac=J, deadline=deadline)
+        ea = rel_error(Pa, self.ref_attr, self.scale, self.system.m)
         return dict(label=label, method=method, use_jac=use_jac, rtol=rtol, err_attr=ea,
                     t_attr=ta, nfev_attr=nfa)
 
-    def add_start(r, fun):
-        atol = r["rtol"] * scale
-        Ps, _, ts, _ = scipy_samples(fun, system, z0, 0, n_start, r["method"], r["rtol"], atol,
-                                     jac=jac if r["use_jac"] else None, deadline=3 * cap)
-        r["err_start"] = rel_error(Ps, ref_start, scale, m)
+    def add_start(self, r, fun):
+        atol = r["rtol"] * self.scale
+        Ps, _, ts, _ = scipy_samples(fun, self.system, self.z0, 0, self.n_start, r["method"],
+                                     r["rtol"], atol, jac=self.jac if r["use_jac"] else None,
+                                     deadline=3 * self.cap)
+        r["err_start"] = rel_error(Ps, self.ref_start, self.scale, self.system.m)
         r["t_start"] = ts
-        r["est"] = ts + (total - n_start) * r["t_attr"] / n_attr
+        r["est"] = ts + (self.total - self.n_start) * r["t_attr"] / self.n_attr
         return r
 
-    def show(r, note=""):
+    def show(self, r, note=""):
+        n_attr, n_start = self.n_attr, self.n_start
         if "est" in r:
             print(f"  {r['label']:>13} {r['rtol']:7.0e} {r['err_attr']:9.1e} "
                   f"{r['t_attr'] / n_attr * 1e3:9.1f} {r['nfev_attr'] / n_attr:8.0f} "
@@ -475,6 +534,12 @@ def part_b_profile(name: str, quick: bool) -> dict:
                   f"{r['t_attr'] / n_attr * 1e3:9.1f} {r['nfev_attr'] / n_attr:8.0f} "
                   f"{'':>9} {'':>9} {'':>8} {note}", flush=True)
 
+
+def _passing_configurations(runs: _ScipyWindows, configs, rtols) -> list[dict]:
+    """Each method's loosest passing rtol on System.rhs (and half a decade looser, if that
+    passes too), timed on both windows; a configuration slower than twice the best passing
+    attractor window is abandoned."""
+    rhs, cap = runs.system.rhs, runs.cap
     passing = []
     best_ta = None
     for label, method, use_jac in configs:
@@ -482,7 +547,7 @@ def part_b_profile(name: str, quick: bool) -> dict:
         for k, rtol in enumerate(rtols):
             deadline = cap if best_ta is None else min(cap, 2.0 * best_ta + 0.2)
             try:
-                r = attempt(label, method, use_jac, rtol, system.rhs, deadline)
+                r = runs.attempt(label, method, use_jac, rtol, rhs, deadline)
             except Timeout:
                 print(f"  {label:>13} {rtol:7.0e}  abandoned after {deadline:.1f} s "
                       f"(slower than 2x the best passing attractor window)", flush=True)
@@ -493,76 +558,62 @@ def part_b_profile(name: str, quick: bool) -> dict:
             if r["err_attr"] < TOL:
                 found = (k, r)
                 break
-            show(r, "fail")
+            runs.show(r, "fail")
         if found is None:
             continue
         k, r = found
         candidates = [r]
         if k > 0:  # half a decade looser may pass too, and be cheaper
             try:
-                r2 = attempt(label, method, use_jac, rtols[k] * math.sqrt(10), system.rhs,
-                             min(cap, 2.0 * r["t_attr"] + 0.2))
+                r2 = runs.attempt(label, method, use_jac, rtols[k] * math.sqrt(10), rhs,
+                                  min(cap, 2.0 * r["t_attr"] + 0.2))
                 if r2["err_attr"] < TOL:
                     candidates.append(r2)
                 else:
-                    show(r2, "fail")
+                    runs.show(r2, "fail")
             except (Timeout, RuntimeError):
                 pass
         for c in candidates:
             try:
-                add_start(c, system.rhs)
+                runs.add_start(c, rhs)
             except (Timeout, RuntimeError):
                 c["est"] = float("inf")
                 c["err_start"] = float("nan")
                 c["t_start"] = float("nan")
-            show(c, "pass")
+            runs.show(c, "pass")
             passing.append(c)
             best_ta = c["t_attr"] if best_ta is None else min(best_ta, c["t_attr"])
-    if not passing:
-        print("  no scipy configuration reached the tolerance")
-        return dict(name=name, spp=spp_conv, t_cvbvs=t_cv, t_scipy=float("nan"),
-                    speedup=float("nan"), speedup_nb=float("nan"))
-    best = min(passing, key=lambda c: c["est"])
-    # re-time the best configuration's attractor window (noisy machine: min of 3)
-    for _ in range(1 if quick else 2):
-        r = attempt(best["label"], best["method"], best["use_jac"], best["rtol"], system.rhs,
-                    None)
-        best["t_attr"] = min(best["t_attr"], r["t_attr"])
-    best["est"] = best["t_start"] + (total - n_start) * best["t_attr"] / n_attr
-    print(f"  best scipy configuration: {best['label']} rtol {best['rtol']:.1e}: est. "
-          f"{best['est']:.1f} s for {total} periods (scaled from {n_start} + {n_attr} periods)")
-    t_scipy, how = best["est"], "scaled"
+    return passing
 
-    # --- diagnostic (full mode): the full run of the best configuration
-    if name == "diagnostic" and not quick:
-        rtol = best["rtol"]
-        for attempt_no in range(3):
-            t = time.perf_counter()
-            Pf, _, tf, nf = scipy_samples(system.rhs, system, z0, 0, total, best["method"],
-                                          rtol, rtol * scale,
-                                          jac=jac if best["use_jac"] else None)
-            ef = rel_error(Pf[sampled], ref[sampled], scale, m)
-            print(f"  full {total}-period run, {best['label']} rtol {rtol:.1e}: {tf:.1f} s, "
-                  f"{nf / total:.0f} f-evals/period, error of the {n_s} samples {ef:.1e}",
-                  flush=True)
-            if ef < TOL:
-                t_scipy, how = tf, "full run"
-                best["rtol"] = rtol
-                break
-            rtol /= math.sqrt(10)
-        else:
-            print("  the full run did not reach the tolerance; keeping the scaled estimate "
-                  "(favourable to scipy)")
 
-    speedup = t_scipy / t_cv
-    print(f"  speedup_vs_scipy ({name}, System.rhs, {how}): {t_scipy:.2f} s / "
-          f"{t_cv * 1e3:.1f} ms = {speedup:.0f}")
+def _full_run(runs: _ScipyWindows, best: dict, fun, sampled: slice, note: str):
+    """The full run of ``best`` from the static equilibrium, rtol tightened by sqrt(10) up to
+    twice until its sampled periods pass; its seconds, or None.  Sets best["rtol"]."""
+    system, total, ref, scale = runs.system, runs.total, runs.ref, runs.scale
+    rtol = best["rtol"]
+    for _ in range(3):
+        Pf, _, tf, nf = scipy_samples(fun, system, runs.z0, 0, total, best["method"], rtol,
+                                      rtol * scale, jac=runs.jac if best["use_jac"] else None)
+        ef = rel_error(Pf[sampled], ref[sampled], scale, system.m)
+        print(f"  full {total}-period run, {best['label']} rtol {rtol:.1e}{note}: {tf:.1f} s, "
+              f"{nf / total:.0f} f-evals/period, error of the {sampled.stop - sampled.start} "
+              f"samples {ef:.1e}", flush=True)
+        if ef < TOL:
+            best["rtol"] = rtol
+            return tf
+        rtol /= math.sqrt(10)
+    return None
 
-    # --- the strongest baseline: every method's passing configuration again, with a
-    # numba-compiled copy of the vector field (re-tuned: rtol tightened by sqrt(10) steps
-    # until the attractor window passes again, since round-off changes LSODA's step choice)
+
+def _numba_baseline(runs: _ScipyWindows, passing, name: str, quick: bool, sampled: slice,
+                    t_cv: float) -> float:
+    """The strongest baseline: every method's passing configuration again, with a
+    numba-compiled copy of the vector field (re-tuned: rtol tightened by sqrt(10) steps
+    until the attractor window passes again, since round-off changes LSODA's step choice).
+    Returns the best estimated (or, for the diagnostic profile, full-run) seconds."""
+    system, cap = runs.system, runs.cap
     fnb = numba_rhs(system)
-    zt = ref[n_tr - 1]
+    zt = runs.ref[runs.n_tr - 1]
     diff = np.abs(fnb(0.37, zt) - system.rhs(0.37, zt)).max() / np.abs(system.rhs(0.37, zt)).max()
     print(f"  numba-compiled rhs (rel. diff to System.rhs {diff:.0e}), each method's cheapest "
           f"passing configuration re-tuned:")
@@ -578,7 +629,7 @@ def part_b_profile(name: str, quick: bool) -> dict:
         for _ in range(3):
             deadline = cap if best_nb_ta is None else min(cap, 2.0 * best_nb_ta + 0.2)
             try:
-                r = attempt(c["label"], c["method"], c["use_jac"], rtol, fnb, deadline)
+                r = runs.attempt(c["label"], c["method"], c["use_jac"], rtol, fnb, deadline)
             except Timeout:
                 print(f"  {c['label']:>13} {rtol:7.0e}  abandoned after {deadline:.1f} s")
                 break
@@ -588,43 +639,32 @@ def part_b_profile(name: str, quick: bool) -> dict:
             if r["err_attr"] < TOL:
                 got = r
                 break
-            show(r, "fail (numba rhs)")
+            runs.show(r, "fail (numba rhs)")
             rtol /= math.sqrt(10)
         if got is None:
             continue
         for _ in range(1 if quick else 2):
-            r = attempt(got["label"], got["method"], got["use_jac"], got["rtol"], fnb, None)
+            r = runs.attempt(got["label"], got["method"], got["use_jac"], got["rtol"], fnb, None)
             got["t_attr"] = min(got["t_attr"], r["t_attr"])
         try:
-            add_start(got, fnb)
+            runs.add_start(got, fnb)
         except (Timeout, RuntimeError):
             continue
-        show(got, "pass (numba rhs)")
+        runs.show(got, "pass (numba rhs)")
         nb_pass.append(got)
         best_nb_ta = got["t_attr"] if best_nb_ta is None else min(best_nb_ta, got["t_attr"])
-    if nb_pass:
-        bnb = min(nb_pass, key=lambda c: c["est"])
-        t_nb, how_nb = bnb["est"], "scaled"
-        if name == "diagnostic" and not quick:
-            rtol = bnb["rtol"]
-            for _ in range(3):
-                Pf, _, tf, nf = scipy_samples(fnb, system, z0, 0, total, bnb["method"], rtol,
-                                              rtol * scale,
-                                              jac=jac if bnb["use_jac"] else None)
-                ef = rel_error(Pf[sampled], ref[sampled], scale, m)
-                print(f"  full {total}-period run, {bnb['label']} rtol {rtol:.1e}, numba rhs: "
-                      f"{tf:.1f} s, error of the {n_s} samples {ef:.1e}", flush=True)
-                if ef < TOL:
-                    t_nb, how_nb = tf, "full run"
-                    break
-                rtol /= math.sqrt(10)
-        print(f"  best with numba rhs: {bnb['label']} rtol {bnb['rtol']:.1e}: {t_nb:.2f} s for "
-              f"{total} periods ({how_nb}) -> speedup {t_nb / t_cv:.0f}")
-    else:
-        t_nb = float("nan")
+    if not nb_pass:
         print("  no configuration passed with the numba rhs")
-    return dict(name=name, spp=spp_conv, t_cvbvs=t_cv, t_scipy=t_scipy, how=how,
-                speedup=speedup, t_nb=t_nb, speedup_nb=t_nb / t_cv, best=best)
+        return float("nan")
+    bnb = min(nb_pass, key=lambda c: c["est"])
+    t_nb, how_nb = bnb["est"], "scaled"
+    if name == "diagnostic" and not quick:
+        full = _full_run(runs, dict(bnb), fnb, sampled, ", numba rhs")
+        if full is not None:
+            t_nb, how_nb = full, "full run"
+    print(f"  best with numba rhs: {bnb['label']} rtol {bnb['rtol']:.1e}: {t_nb:.2f} s for "
+          f"{runs.total} periods ({how_nb}) -> speedup {t_nb / t_cv:.0f}")
+    return t_nb
 
 
 # =========================================================================================
