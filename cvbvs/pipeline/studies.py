@@ -47,12 +47,9 @@ from ..model.system import assemble
 from ..model.profile import ProfileError, load_profile
 from .config import ConfigError
 from .jobs import BatchJob, PointJob
-from ..solve.simulate import SETTING_NAMES, RunSettings
-from ..solve.stability import MIN_STEPS_PER_PERIOD, steps_problem
+from ..solve.simulate import RunSettings
+from ..solve.stability import steps_problem
 
-STUDY_KEYS = {"profile", "parameter", "grid", "omegas", "fixed", "options", "settings",
-              "description", "batch", "continuation", "map"}
-CONTINUATION = ("up", "down", "both")
 #: significant digits of the values of a {from, to, num} grid (their file names must be stable)
 GRID_DIGITS = 7
 
@@ -138,24 +135,27 @@ def batch_job(points: list[Point]) -> BatchJob:
     return BatchJob.from_points(points)
 
 
+# The shapes, types and ranges of a config are checked once, by the schema
+# (cvbvs.pipeline.config.check_config, config.schema.yaml); the functions below assume a config
+# that passed it and check only what the schema cannot say: relations between fields, finite
+# numbers, and what needs the model (profiles, derived positions, step stability).
+
+
+def _finite(path: str, values) -> None:
+    for i, v in enumerate(values):
+        if not math.isfinite(v):
+            raise ConfigError(f"{path}[{i}]: expected a finite number, got {v!r}")
+
+
 def _spaced_values(path: str, grid: Mapping[str, Any]) -> tuple:
     """``{from, to, num, spacing}``: num values from..to, evenly or geometrically spaced."""
-    allowed = {"from", "to", "num", "spacing"}
-    missing, extra = {"from", "to", "num"} - set(grid), set(grid) - allowed
-    if missing or extra:
-        raise ConfigError(f"{path}: needs from, to, num and optionally spacing (missing "
-                           f"{sorted(missing)}, unknown {sorted(extra)})")
     lo, hi, num = grid["from"], grid["to"], grid["num"]
     spacing = grid.get("spacing", "linear")
     for name, v in (("from", lo), ("to", hi)):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        if not math.isfinite(v):
             raise ConfigError(f"{path}.{name}: expected a finite number, got {v!r}")
-    if isinstance(num, bool) or not isinstance(num, int) or num < 2:
-        raise ConfigError(f"{path}.num: expected an integer >= 2, got {num!r}")
     if not hi > lo:
         raise ConfigError(f"{path}.to: must be > from ({lo}), got {hi!r}")
-    if spacing not in ("linear", "log"):
-        raise ConfigError(f"{path}.spacing: must be one of ['linear', 'log'], got {spacing!r}")
     if spacing == "log" and not lo > 0:
         raise ConfigError(f"{path}.from: log spacing needs from > 0, got {lo!r}")
     t = [k / (num - 1) for k in range(num)]
@@ -164,38 +164,19 @@ def _spaced_values(path: str, grid: Mapping[str, Any]) -> tuple:
     return tuple(float(f"{v:.{GRID_DIGITS}g}") for v in raw)
 
 
-def _grid_values(path: str, grid: Any, parameter: str) -> tuple:
-    if not isinstance(grid, Mapping):
-        raise ConfigError(f"{path}: expected a mapping with 'values' or 'step/first/last'")
+def _grid_values(path: str, grid: Mapping[str, Any], parameter: str) -> tuple:
     if "values" in grid:
-        if set(grid) != {"values"}:
-            raise ConfigError(f"{path}: 'values' cannot be combined with {sorted(set(grid) - {'values'})}")
         values = grid["values"]
-        if not isinstance(values, list) or not values:
-            raise ConfigError(f"{path}.values: expected a non-empty list of strictly "
-                               f"increasing numbers, got {values!r}")
-        for i, v in enumerate(values):
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise ConfigError(f"{path}.values[{i}]: expected a finite number, got {v!r}")
+        _finite(f"{path}.values", values)
         for i in range(1, len(values)):
             if not values[i] > values[i - 1]:
                 raise ConfigError(f"{path}.values: must be strictly increasing, got {values!r}"
                                    f" ({values[i]!r} at [{i}] follows {values[i - 1]!r})")
         out = tuple(values)
-    elif {"from", "to", "num"} & set(grid):
+    elif "from" in grid:
         out = _spaced_values(path, grid)
     else:
-        missing = {"step", "first", "last"} - set(grid)
-        extra = set(grid) - {"step", "first", "last"}
-        if missing or extra:
-            raise ConfigError(f"{path}: needs exactly step, first, last (missing "
-                               f"{sorted(missing)}, unknown {sorted(extra)})")
         step, first, last = grid["step"], grid["first"], grid["last"]
-        if isinstance(step, bool) or not isinstance(step, (int, float)) or not step > 0:
-            raise ConfigError(f"{path}.step: expected a number > 0, got {step!r}")
-        for name, k in (("first", first), ("last", last)):
-            if isinstance(k, bool) or not isinstance(k, int):
-                raise ConfigError(f"{path}.{name}: expected an integer, got {k!r}")
         if last < first:
             raise ConfigError(f"{path}.last: must be >= first ({first}), got {last}")
         out = tuple(k * step for k in range(first, last + 1))
@@ -209,68 +190,38 @@ def _grid_values(path: str, grid: Any, parameter: str) -> tuple:
     return out
 
 
-def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str, Any],
+def load_study(name: str, entry: Mapping[str, Any], global_settings: Mapping[str, Any],
                path: str = "studies") -> Study:
-    """Validate one study; every error names the config field."""
+    """One study of a config that passed the schema; every error names the config field."""
     here = f"{path}.{name}"
-    if not isinstance(spec, Mapping):
-        raise ConfigError(f"{here}: expected a mapping")
-    for key in spec:
-        if key not in STUDY_KEYS:
-            raise ConfigError(f"{here}.{key}: unknown key (allowed: {sorted(STUDY_KEYS)})")
-    for key in ("profile", "parameter", "grid", "omegas"):
-        if key not in spec:
-            raise ConfigError(f"{here}.{key}: missing")
-    parameter = spec["parameter"]
-    if parameter not in OVERRIDABLE or parameter == "omega":
-        raise ConfigError(f"{here}.parameter: must be one of "
-                           f"{[p for p in OVERRIDABLE if p != 'omega']}, got {parameter!r}")
+    parameter = entry["parameter"]
     try:
-        profile = load_profile(spec["profile"])
+        profile = load_profile(entry["profile"])
     except ProfileError as err:
         raise ConfigError(f"{here}.profile: {err}") from None
-    if not isinstance(spec.get("options") or {}, Mapping):
-        raise ConfigError(f"{here}.options: expected a mapping of option -> value "
-                           f"(see `cvbvs profile fields`), got {spec['options']!r}")
-    options = dict(spec.get("options") or {})
+    options = dict(entry.get("options") or {})
     if options:
         try:
             profile = profile.replace(options=options)
         except ProfileError as err:  # "profile.options.x: ..." -> "studies.s.options.x: ..."
             raise ConfigError(f"{here}.{str(err).removeprefix('profile.')}") from None
-    values = _grid_values(f"{here}.grid", spec["grid"], parameter)
-    omegas = spec["omegas"]
+    values = _grid_values(f"{here}.grid", entry["grid"], parameter)
+    omegas = entry["omegas"]
     if isinstance(omegas, Mapping):  # a grid of omegas: a map's rows
         omegas = list(_grid_values(f"{here}.omegas", omegas, "omega"))
-    if not isinstance(omegas, list) or not omegas:
-        raise ConfigError(f"{here}.omegas: expected a non-empty list of numbers")
-    for i, w in enumerate(omegas):
-        if isinstance(w, bool) or not isinstance(w, (int, float)) or not w > 0:
-            raise ConfigError(f"{here}.omegas[{i}]: expected a number > 0, got {w!r}")
-    for key in ("fixed", "settings"):
-        if not isinstance(spec.get(key) or {}, Mapping):
-            raise ConfigError(f"{here}.{key}: expected a mapping, got {spec[key]!r}")
-    fixed = dict(spec.get("fixed") or {})
-    for key in fixed:
-        if key not in OVERRIDABLE or key in ("omega", parameter):
-            raise ConfigError(f"{here}.fixed.{key}: not a fixed parameter of this study "
-                               f"(allowed: {[p for p in OVERRIDABLE if p not in ('omega', parameter)]})")
-    settings = {**global_settings, **(spec.get("settings") or {})}
-    for key in settings:
-        if key not in SETTING_NAMES:
-            raise ConfigError(f"{here}.settings.{key}: unknown run setting "
-                               f"(allowed: {list(SETTING_NAMES)})")
+    _finite(f"{here}.omegas", omegas)
+    fixed = dict(entry.get("fixed") or {})
+    if parameter in fixed:
+        raise ConfigError(f"{here}.fixed.{parameter}: not a fixed parameter of this study "
+                           f"(allowed: {[p for p in OVERRIDABLE if p not in ('omega', parameter)]})")
+    settings = {**global_settings, **(entry.get("settings") or {})}
     try:
-        run_settings = RunSettings(**settings)
+        run_settings = RunSettings(**settings)  # the relations between settings
     except ProfileError as err:
         raise ConfigError(f"{here}.{err}") from None
     # Every point's parameters must be valid; checking the grid's ends and each omega
     # catches range errors (b outside [0, 1], mu <= 0 ...) before any job starts, and a step
     # too long for the method's stability (cheap linear algebra: no job runs for it).
-    if run_settings.steps_per_period < MIN_STEPS_PER_PERIOD:
-        raise ConfigError(f"{here}.settings.steps_per_period: must be >= "
-                           f"{MIN_STEPS_PER_PERIOD} (the forcing period must be resolved), "
-                           f"got {run_settings.steps_per_period}")
     for w in omegas:
         for v in dict.fromkeys((values[0], values[-1])):
             try:
@@ -283,24 +234,15 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
             if problem:
                 raise ConfigError(f"{here}.settings.steps_per_period: at omega={w}, "
                                    f"{parameter}={format_number(v)}: {problem}")
-    batch = spec.get("batch", 1)
-    if isinstance(batch, bool) or not isinstance(batch, int) or batch < 1:
-        raise ConfigError(f"{here}.batch: expected an integer >= 1 (values per job), "
-                           f"got {batch!r}")
-    continuation = spec.get("continuation")
-    if continuation is not None:
-        if continuation not in CONTINUATION:
-            raise ConfigError(f"{here}.continuation: must be one of {list(CONTINUATION)}, "
-                               f"got {continuation!r}")
-        if parameter == "n_modes":
-            raise ConfigError(f"{here}.continuation: n_modes changes the state's size, so a "
-                               f"value cannot start from the last one's state")
-    if not isinstance(spec.get("map", False), bool):
-        raise ConfigError(f"{here}.map: must be true or false, got {spec['map']!r}")
-    return Study(name=name, profile=str(spec["profile"]), parameter=parameter, values=values,
+    continuation = entry.get("continuation")
+    if continuation is not None and parameter == "n_modes":
+        raise ConfigError(f"{here}.continuation: n_modes changes the state's size, so a "
+                           f"value cannot start from the last one's state")
+    return Study(name=name, profile=str(entry["profile"]), parameter=parameter, values=values,
                  omegas=tuple(omegas), fixed=fixed, settings=settings,
-                 description=str(spec.get("description", "")), options=options,
-                 batch=batch, continuation=continuation, map=bool(spec.get("map", False)))
+                 description=str(entry.get("description", "")), options=options,
+                 batch=entry.get("batch", 1), continuation=continuation,
+                 map=bool(entry.get("map", False)))
 
 
 def continuation_pair(study: Study) -> tuple[Study, Study]:
@@ -310,23 +252,17 @@ def continuation_pair(study: Study) -> tuple[Study, Study]:
 
 
 def load_studies(config: Mapping[str, Any]) -> dict[str, Study]:
-    """The studies of a pipeline config (``config["studies"]``, ``config["settings"]``).
+    """The studies of a pipeline config that passed the schema (:func:`cvbvs.pipeline.config.
+    check_config` calls this after it): ``config["studies"]``, ``config["settings"]``.
 
-    Every study is validated; with ``config["only"]`` (a list of study names) only those
+    Every study is checked for what needs the model; with ``config["only"]`` (a list of study names) only those
     are returned, so the pipeline runs just them.
     """
-    if not isinstance(config, Mapping):
-        raise ConfigError(f"config: expected a mapping, got {type(config).__name__}")
     global_settings = config.get("settings") or {}
-    if not isinstance(global_settings, Mapping):
-        raise ConfigError(f"settings: expected a mapping of run settings "
-                           f"(allowed: {list(SETTING_NAMES)}), got {global_settings!r}")
-    studies = config.get("studies")
-    if not isinstance(studies, Mapping) or not studies:
-        raise ConfigError("studies: expected a non-empty mapping of study name -> study")
+    studies = config["studies"]
     out: dict[str, Study] = {}
-    for name, spec in studies.items():
-        study = load_study(name, spec, dict(global_settings))
+    for name, entry in studies.items():
+        study = load_study(name, entry, dict(global_settings))
         for s in continuation_pair(study) if study.continuation == "both" else (study,):
             if s.name in out or s.name in studies and s is not study:
                 raise ConfigError(f"studies.{name}.continuation: makes a study {s.name!r}, "
@@ -335,9 +271,6 @@ def load_studies(config: Mapping[str, Any]) -> dict[str, Study]:
     only = config.get("only")
     if only is None:
         return out
-    if not isinstance(only, list) or not only or not all(isinstance(n, str) for n in only):
-        raise ConfigError(f"only: expected a non-empty list of study names (one of "
-                           f"{list(studies)}), got {only!r}")
     for i, name in enumerate(only):
         if name not in studies:
             raise ConfigError(f"only[{i}]: unknown study {name!r} (one of {list(studies)})")

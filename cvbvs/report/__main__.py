@@ -36,12 +36,12 @@ def main(argv=None) -> int:
         return 0
     import yaml
 
-    from ..pipeline.studies import load_studies
+    from ..pipeline.config import check_config
     from .parameters import write_parameters
 
     with open(args.config, encoding="utf-8") as fh:
         config = yaml.safe_load(fh)
-    studies = {name: s.to_dict() for name, s in load_studies(config).items()}
+    studies = {name: s.to_dict() for name, s in check_config(config).items()}
     path = write_parameters(args.output, studies)
     print(f"cvbvs.report: wrote {path}")
     return 0
