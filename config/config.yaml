@@ -32,6 +32,16 @@ settings:
   lyapunov_rtol: 0.05
   lyapunov_atol: 0.01
   lyapunov_max_periods: 16000
+  # Stop once the motion has settled (cvbvs.solve.settle): the stroboscopic samples on a
+  # period-k cycle (k <= 12) within 1e-10 of each coordinate's range (plus a rounding floor of
+  # 1e-9 of the largest range of its half of the state), attracting (lambda's interval < 0),
+  # lambda within its tolerance; the record then repeats the last cycle.  transient +
+  # sampled periods is the maximum; motion that does not settle uses all of it, exactly as
+  # `stop: fixed` (the reference; benchmarks/pipeline.py compares the two on the paper's
+  # studies).  A literal-profile paper value settles after 40 - 110 periods.
+  stop: settled
+  settle_rtol: 1.0e-10
+  settle_min_periods: 10
 
 studies:
   kbN:

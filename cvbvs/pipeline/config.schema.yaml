@@ -71,6 +71,10 @@ $defs:
       lyapunov_rtol: {type: number, minimum: 0}
       lyapunov_atol: {type: number, minimum: 0}
       lyapunov_max_periods: {type: [integer, "null"], minimum: 1}
+      stop: {type: string, enum: [fixed, settled],
+             description: "fixed: transient + sampled periods; settled: stop on an attracting cycle"}
+      settle_rtol: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      settle_min_periods: {type: integer, minimum: 0}
   study:
     type: object
     additionalProperties: false

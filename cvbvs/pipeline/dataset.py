@@ -157,8 +157,23 @@ def point_attributes(result) -> dict[str, Any]:
         "coefficients": json.dumps(result.coeffs.to_dict()),
         "omega_tau": float(result.system.omega_tau),
         "kernel_seconds": float(result.wall_time),
+        **run_length(result),
         **provenance(),
     }
+
+
+def run_length(result) -> dict[str, Any]:
+    """How long a run integrated and why it stopped (point files and attributes)."""
+    return {"periods_integrated": int(result.periods_integrated),
+            "stop_reason": result.stop_reason, "cycle_period": int(result.cycle_period)}
+
+
+def stop_reason_attributes(ds) -> None:
+    """The flag attributes of ``stop_reason`` (codes: the index in STOP_REASONS)."""
+    from ..solve.simulate import STOP_REASONS
+
+    ds["stop_reason"].attrs.update(flag_values=np.arange(len(STOP_REASONS), dtype=np.int8),
+                                   flag_meanings=" ".join(STOP_REASONS))
 
 
 def write_netcdf(ds, path: str | os.PathLike) -> Path:
@@ -203,11 +218,18 @@ STUDY_VARIABLES: dict[str, tuple[str, str]] = {
     "continued_from": ("value of the swept parameter whose final state this value started "
                        "from (continuation; NaN: a fresh start)", "1"),
     "omega_tau": ("forcing frequency in tau units", "1"),
+    "periods_integrated": ("forcing periods the state was integrated over (the Lyapunov "
+                           "tangent's extension included)", "1"),
+    "stop_reason": ("why the run stopped (settings.stop)", "1"),
+    "settled_cycle_period": ("period, in forcing periods, of the settled cycle whose "
+                             "repetition fills the record (0: the record was integrated)",
+                             "1"),
     "displacement_min": ("minimum of displacement / L over the dense record", "1"),
     "displacement_max": ("maximum of displacement / L over the dense record", "1"),
     "lyapunov_log_growth": ("log of the tangent vector's growth over each period from the "
-                            "first sampled one on (renormalised every period; NaN after the "
-                            "periods used)", "1"),
+                            "first sampled one on (a settled run that stopped before: from "
+                            "settings.settle_min_periods on; renormalised every period; NaN "
+                            "after the periods used)", "1"),
     "lyapunov_period": ("index of the tangent's period from the first sampled one", "1"),
     "lyapunov_per_period": ("largest Lyapunov exponent per forcing period (mean of "
                             "lyapunov_log_growth over the periods used)", "1"),

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from .dataset import (PARAMETERS, STUDY_VARIABLES, VARIABLES, _attrs, _lyapunov_attributes,
-                      dof_names, lyapunov_variables, provenance)
+                      dof_names, lyapunov_variables, provenance, stop_reason_attributes)
 
 
 def read_study_points(paths: list, study: dict[str, Any]) -> list:
@@ -45,6 +45,8 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     study) are padded with NaN up to the largest n.
     """
     import xarray as xr
+
+    from ..solve.simulate import STOP_REASONS
 
     records = read_study_points(paths, study)
     values = [meta["overrides"][parameter] for _, meta in records]
@@ -98,6 +100,12 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
                     [np.nan if m.get("continued_from") is None else m["continued_from"][parameter]
                      for _, m in records], dtype=float)),
                 "omega_tau": (parameter, per_value("omega_tau")),
+                "periods_integrated": (parameter, np.array(
+                    [m["periods_integrated"] for _, m in records], dtype=np.int32)),
+                "stop_reason": (parameter, np.array(
+                    [STOP_REASONS.index(m["stop_reason"]) for _, m in records], dtype=np.int8)),
+                "settled_cycle_period": (parameter, np.array(
+                    [m["cycle_period"] for _, m in records], dtype=np.int8)),
                 "displacement_min": ((parameter, "dof"), np.nanmin(q_dense, axis=1)),
                 "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
                 "lyapunov_log_growth": ((parameter, "lyapunov_period"), growth),
@@ -130,6 +138,7 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     ds["status"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
                               flag_meanings="ok unbounded")
     _lyapunov_attributes(ds)
+    stop_reason_attributes(ds)
     # padded to the longest run (up to lyapunov_max_periods): mostly NaN, which compresses
     ds["lyapunov_log_growth"].encoding.update(zlib=True, complevel=4)
     first = records[0][1]

@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from .dataset import run_length
 from .paths import regenerate_command
 
 POINT_ARRAYS = ("poincare", "dense", "poincare_time", "dense_time", "q_static", "log_growth")
@@ -34,6 +35,7 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
         "kernel_seconds": float(result.wall_time),
         "spec": job,  # the key of the file format, kept: the point's job
         "continued_from": result.continued_from,
+        **run_length(result),
     }
     if result.settings.lyapunov:
         from ..analysis.lyapunov import summary
@@ -56,7 +58,7 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
 
 #: Keys every per-value file's metadata carries (see :func:`write_point_npz`).
 META_KEYS = ("status", "stopped_at_period", "profile", "overrides", "settings", "coefficients",
-             "omega_tau", "kernel_seconds")
+             "omega_tau", "kernel_seconds", "periods_integrated", "stop_reason", "cycle_period")
 
 
 class PointFileError(ValueError):

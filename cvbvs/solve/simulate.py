@@ -16,12 +16,17 @@ import numpy as np
 
 from ..model.dimensionless import OVERRIDABLE, Coefficients, coefficients
 from .integrate import METHODS, STATUS_OK, Stepper, integrate_steps, kernel_arguments
+from .settle import initial_tangent, repeat_cycle, run_until_settled
 from ..model.system import System, assemble, static_equilibrium
 from ..model.profile import Profile, ProfileError, load_profile
 
 #: Steps per forcing period of the default method.  Chosen by measurement
 #: (benchmarks/integrators.py): see the module docstring of cvbvs.solve.integrate.
 DEFAULT_STEPS_PER_PERIOD = 512
+STOP_MODES = ("fixed", "settled")
+#: why a run stopped: the fixed length, a settled cycle, the budget of a run that did not
+#: settle, or an unbounded motion
+STOP_REASONS = ("fixed", "settled", "budget", "unbounded")
 
 
 @dataclass(frozen=True)
@@ -46,6 +51,13 @@ class RunSettings:
     lyapunov_rtol: float = 0.05
     lyapunov_atol: float = 0.01  #: per forcing period: the floor for lambda near 0
     lyapunov_max_periods: int | None = None
+    #: "fixed": integrate transient + sampled periods (the reference); "settled": stop once
+    #: the stroboscopic samples sit on an attracting period-k cycle (k <= 12) within
+    #: settle_rtol of each coordinate's range, after at least settle_min_periods, and fill the
+    #: record from that cycle (cvbvs.solve.settle); transient + sampled is then the maximum
+    stop: str = "fixed"
+    settle_rtol: float = 1e-10
+    settle_min_periods: int = 10
 
     def __post_init__(self):
         def bad(name, why):
@@ -81,6 +93,14 @@ class RunSettings:
                 bad(name, "must be a number >= 0")
         if self.lyapunov_rtol == 0 and self.lyapunov_atol == 0:
             bad("lyapunov_atol", "must be > 0 when lyapunov_rtol is 0 (no tolerance to meet)")
+        if self.stop not in STOP_MODES:
+            bad("stop", f"must be one of {STOP_MODES}")
+        v = self.settle_rtol
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v < 1:
+            bad("settle_rtol", "must be a number in (0, 1)")
+        v = self.settle_min_periods
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            bad("settle_min_periods", "must be an integer >= 0")
         v = self.lyapunov_max_periods
         if v is not None and (isinstance(v, bool) or not isinstance(v, int)
                               or v < self.sampled_periods):
@@ -130,6 +150,10 @@ class Result:
     log_growth: np.ndarray = field(default_factory=lambda: np.zeros(0))
     #: overrides of the point whose final state this run started from (None: a fresh start)
     continued_from: dict | None = None
+    #: forcing periods the state was integrated over (tangent extension included)
+    periods_integrated: int = 0
+    stop_reason: str = "fixed"  #: one of STOP_REASONS
+    cycle_period: int = 0  #: k of the settled period-k cycle the record repeats (0: none)
 
     @property
     def lyapunov_per_period(self) -> float:
@@ -231,12 +255,61 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
     poincare = np.full((n_samp, z.size), np.nan)
     dense = np.full((n_dense, z.size), np.nan)
     args = kernel_arguments(system)
+    if settings.stop == "settled":
+        t_start = time.perf_counter()
+        settled = run_until_settled(z, system, settings, stepper, args, h, tau0)
+        status, last_step = settled.status, settled.last_step
+        periods, reason, cycle = settled.periods, settled.reason, settled.cycle
+        log_growth = settled.log_growth[:settled.n_growth].copy() if settings.lyapunov \
+            else np.zeros(0)
+        if settings.lyapunov and status != STATUS_OK:  # as the fixed-length run leaves it
+            log_growth = settled.log_growth[:n_samp].copy() \
+                if settled.tangent_start == n_trans else np.full(n_samp, np.nan)
+        if cycle:
+            poincare, dense, final_state = repeat_cycle(settled, settings)
+        else:
+            poincare = settled.poincare[n_trans:]
+            dense = settled.dense[dense_start // dstride:]
+            final_state = z.copy()
+        if (settings.lyapunov and status == STATUS_OK and not cycle
+                and settings.n_lyapunov_max > log_growth.size):
+            log_growth = _extend_tangent(z, periods * spp, h, tau0, system, stepper, args,
+                                         settings, settled.tangent, settled.log_growth,
+                                         settled.tangent_start * spp, log_growth.size)
+            periods += log_growth.size - settled.n_growth
+        if progress is not None:
+            progress(1.0)
+    else:
+        status, last_step, log_growth, final_state, t_start = _run_fixed(
+            z, system, settings, stepper, args, h, tau0, total, poincare_start, poincare,
+            dense_start, dstride, dense, progress)
+        reason, cycle = ("fixed" if status == STATUS_OK else "unbounded"), 0
+        periods = n_trans + n_samp + max(0, log_growth.size - n_samp)
+    if status != STATUS_OK:
+        reason, periods = "unbounded", int(np.ceil(last_step / spp))
+    wall = time.perf_counter() - t_start
+
+    poincare_time = tau0 + (n_trans + np.arange(n_samp)) * T
+    dense_time = tau0 + dense_start * h + np.arange(n_dense) * dstride * h
+    return Result(
+        profile=profile, coeffs=system.coeffs, settings=settings, system=system,
+        status="ok" if status == STATUS_OK else "unbounded",
+        stopped_at_period=None if status == STATUS_OK else last_step / spp,
+        poincare=poincare, dense=dense, poincare_time=poincare_time, dense_time=dense_time,
+        final_state=final_state, wall_time=wall, steps=int(last_step), overrides=dict(overrides or {}),
+        log_growth=log_growth, periods_integrated=int(periods), stop_reason=reason,
+        cycle_period=int(cycle),
+    )
+
+
+def _run_fixed(z, system, settings, stepper, args, h, tau0, total, poincare_start, poincare,
+               dense_start, dstride, dense, progress):
+    """The fixed-length run (the reference): returns (status, last step, log growths, final
+    state, start time)."""
+    spp, n_samp = settings.steps_per_period, settings.sampled_periods
     method = METHODS.index(settings.method)
     if settings.lyapunov:
-        # a fixed, generic initial perturbation (reproducible; any direction not orthogonal
-        # to the leading Lyapunov vector works)
-        tangent = np.random.default_rng(20161025).standard_normal(z.size)
-        tangent /= np.linalg.norm(tangent)
+        tangent = initial_tangent(z.size)
         log_growth = np.full(settings.n_lyapunov_max, np.nan)
     else:
         tangent, log_growth = np.zeros(0), np.zeros(0)
@@ -258,49 +331,38 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
     final_state = z.copy()  # the end of the sampled periods, whatever the tangent does next
     if settings.lyapunov and info[0] == STATUS_OK and settings.n_lyapunov_max > n_samp:
         log_growth = _extend_tangent(z, total, h, tau0, system, stepper, args, settings,
-                                     tangent, log_growth, poincare_start)
+                                     tangent, log_growth, poincare_start, n_samp)
     elif settings.lyapunov and info[0] != STATUS_OK:
         log_growth = log_growth[:n_samp]
-    wall = time.perf_counter() - t_start
-
-    poincare_time = tau0 + (n_trans + np.arange(n_samp)) * T
-    dense_time = tau0 + dense_start * h + np.arange(n_dense) * dstride * h
-    return Result(
-        profile=profile, coeffs=system.coeffs, settings=settings, system=system,
-        status="ok" if info[0] == STATUS_OK else "unbounded",
-        stopped_at_period=None if info[0] == STATUS_OK else info[1] / spp,
-        poincare=poincare, dense=dense, poincare_time=poincare_time, dense_time=dense_time,
-        final_state=final_state, wall_time=wall, steps=int(info[1]), overrides=dict(overrides or {}),
-        log_growth=log_growth,
-    )
+    return int(info[0]), int(info[1]), log_growth, final_state, t_start
 
 
 
 def _extend_tangent(z, step, h, tau0, system, stepper, args, settings, tangent, log_growth,
-                    poincare_start) -> np.ndarray:
-    """Advance state and tangent beyond the sampled periods until lambda's interval meets the
-    settings' tolerance or budget; returns the log growths used.  The Poincare and dense
-    arrays given to the kernel are empty: the record stays the sampled periods."""
+                    renorm_start, n_have) -> np.ndarray:
+    """Advance state and tangent from ``step`` (``n_have`` log growths recorded, the tangent
+    started at step ``renorm_start``) until lambda's interval meets the settings' tolerance or
+    budget; returns the log growths used.  The Poincare and dense arrays given to the kernel
+    are empty: the record stays the sampled periods."""
     from ..analysis.lyapunov import extend_until_precise
 
     spp = settings.steps_per_period
-    n_samp = settings.sampled_periods
     empty = np.zeros((0, z.size))
     info = np.zeros(2, dtype=np.int64)
-    done = {"periods": n_samp, "step": step}
+    done = {"periods": n_have, "step": step}
 
     def more(k: int) -> np.ndarray:
         lo, hi = done["step"], done["step"] + k * spp
         integrate_steps(z, int(lo), int(hi), h, tau0, system.omega_tau,
-                        METHODS.index(settings.method), stepper.lin, *args, poincare_start,
-                        spp, empty, poincare_start, spp, empty, float(settings.bound), info,
-                        tangent, poincare_start, spp, log_growth)
+                        METHODS.index(settings.method), stepper.lin, *args, renorm_start,
+                        spp, empty, renorm_start, spp, empty, float(settings.bound), info,
+                        tangent, renorm_start, spp, log_growth)
         first = done["periods"]
         done.update(periods=first + k, step=hi)
         # an unbounded stop leaves the periods not reached NaN, which end the run
         return log_growth[first:first + k]
 
-    used, _, _ = extend_until_precise(log_growth[:n_samp], more, rtol=settings.lyapunov_rtol,
+    used, _, _ = extend_until_precise(log_growth[:n_have], more, rtol=settings.lyapunov_rtol,
                                       atol=settings.lyapunov_atol,
                                       max_n=settings.n_lyapunov_max)
     return used.copy()

@@ -1,0 +1,125 @@
+"""Runs that stop when the motion has settled (``stop: settled``) against the fixed-length
+reference (``stop: fixed``) on the same values: the same motion label through the pipeline's
+own gather and analysis, Poincare samples within 1e-9 of each coordinate's range or within the
+fixed run's own period-to-period spread, and the fixed run bit for bit where the motion does
+not settle.  The benchmark (benchmarks/pipeline.py) checks every value of the paper's studies.
+"""
+
+import numpy as np
+import pytest
+
+from cvbvs.analysis.study import analyse_study
+from cvbvs.pipeline.gather import study_dataset
+from cvbvs.pipeline.pointfile import write_point_npz
+from cvbvs.solve.settle import cycle_differences, find_cycle, record_deviation
+from cvbvs.solve.simulate import RunSettings, simulate
+
+PAPER = dict(transient_periods=200, sampled_periods=200, dense_per_period=16, dense_periods=120,
+             lyapunov=True, lyapunov_max_periods=16000)
+#: the diagnostic studies' settings, with a smaller Lyapunov budget (the chaotic point would
+#: otherwise take ~14 000 periods)
+DIAGNOSTIC = dict(PAPER, transient_periods=1500, lyapunov_max_periods=2000)
+LITERAL = dict(mu=5.3e-2, fp=3.1e-2, b=0.25, x0=0.5)
+#: (profile, overrides, settings, what the settled run must do)
+POINTS = {
+    "literal-paper-fixed-values": ("literal", dict(LITERAL, kbN=1.045475e12, omega=1.95), PAPER,
+                                   "settled"),
+    "literal-softest-kbN": ("literal", dict(LITERAL, kbN=2.945e10, omega=1.58), PAPER, "settled"),
+    "literal-low-omega": ("literal", dict(LITERAL, kbN=1.045475e12, omega=1.07), PAPER,
+                          "settled"),
+    # period-1, -2 and -3 attractors coexist here (REPRODUCTION-NOTES); from rest, period-2
+    "diagnostic-period-2": ("diagnostic", dict(kbN=1.55e12, fp=3.1e-2, b=0.25, x0=0.5,
+                                               omega=1.95), DIAGNOSTIC, "settled"),
+    "diagnostic-chaotic": ("diagnostic", dict(kbN=1.03075e12, fp=0.03167, b=0.25, x0=0.5,
+                                              omega=1.95), DIAGNOSTIC, "budget"),
+}
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return {name: {stop: simulate(profile, **kw, **settings, stop=stop)
+                   for stop in ("fixed", "settled")}
+            for name, (profile, kw, settings, _) in POINTS.items()}
+
+
+def _label(result, tmp_path, name):
+    """The motion label through the pipeline: point file -> study dataset -> analysis."""
+    path = write_point_npz(result, tmp_path / f"{name}.npz")
+    study = {"name": name, "settings": result.settings.to_dict()}
+    ds = study_dataset([path], "kbN", study)
+    return str(analyse_study(ds)["motion_label"].values[0]), ds
+
+
+@pytest.mark.parametrize("name", list(POINTS))
+def test_settled_run_gives_the_fixed_runs_label_and_samples(runs, name, tmp_path):
+    fixed, settled = runs[name]["fixed"], runs[name]["settled"]
+    expected_stop = POINTS[name][3]
+    assert settled.stop_reason == expected_stop
+    label_fixed, _ = _label(fixed, tmp_path, f"{name}-fixed")
+    label_settled, ds = _label(settled, tmp_path, f"{name}-settled")
+    assert label_settled == label_fixed
+    dev = record_deviation(fixed.poincare, settled.poincare, fixed.dense,
+                           max(settled.cycle_period, 1))
+    assert np.all((dev["range"] <= 1e-9) | (dev["own"] <= 1.0)), dev
+    # what the value records: the periods used and why it stopped
+    assert int(ds["periods_integrated"].values[0]) == settled.periods_integrated
+    assert ds["stop_reason"].attrs["flag_meanings"].split()[int(ds["stop_reason"].values[0])] \
+        == expected_stop
+    if expected_stop == "settled":
+        assert settled.periods_integrated < fixed.periods_integrated
+        assert label_fixed == f"period-{settled.cycle_period}"
+
+
+def test_a_run_that_does_not_settle_is_the_fixed_run_bit_for_bit(runs):
+    fixed, settled = runs["diagnostic-chaotic"]["fixed"], runs["diagnostic-chaotic"]["settled"]
+    for name in ("poincare", "dense", "final_state", "log_growth", "poincare_time", "dense_time"):
+        np.testing.assert_array_equal(getattr(settled, name), getattr(fixed, name), err_msg=name)
+    assert settled.periods_integrated == fixed.periods_integrated
+
+
+def test_the_settled_record_repeats_whole_cycles_in_phase_with_the_fixed_periods(runs):
+    fixed, settled = runs["diagnostic-period-2"]["fixed"], runs["diagnostic-period-2"]["settled"]
+    k = settled.cycle_period
+    assert k == 2
+    np.testing.assert_array_equal(settled.poincare[k:], settled.poincare[:-k])
+    per_cycle = k * settled.settings.dense_per_period
+    np.testing.assert_array_equal(settled.dense[per_cycle:], settled.dense[:-per_cycle])
+    # in phase: the samples alternate as the fixed run's do (the two branches of the cycle
+    # are far apart compared with the deviation)
+    scale = np.ptp(fixed.dense, axis=0)
+    assert np.max(np.abs(settled.poincare[0] - fixed.poincare[0]) / scale) < 1e-6
+    assert np.max(np.abs(settled.poincare[1] - fixed.poincare[0]) / scale) > 1e-2
+
+
+def _approach(k, rate, n, rng):
+    """A period-k cycle approached geometrically: P[n] = c[n mod k] + rate^n d."""
+    cycle = rng.standard_normal((k, 4))
+    d = rng.standard_normal(4)
+    return np.array([cycle[i % k] + rate**i * d for i in range(n)]), d
+
+
+def test_find_cycle_sees_a_contracting_period_3_cycle_and_not_a_random_sequence():
+    rng = np.random.default_rng(1)
+    tol = np.full(4, 1e-6)
+    samples, _ = _approach(3, 0.3, 24, rng)  # the last difference ~ 0.3^20: 1e-5 tolerances
+    first_seen = {}
+    assert find_cycle(samples[:12], tol, first_seen)[0] == 0  # an early test: not settled
+    k, contracted = find_cycle(samples, tol, first_seen)
+    assert (k, contracted) == (3, True)
+    e = cycle_differences(samples, tol, 3)
+    assert e[0] < e[1] < e[2]
+    assert find_cycle(rng.standard_normal((60, 4)), tol, {})[0] == 0
+    # slow contraction known from lambda: not settled while e_0 r / (1 - r) exceeds the tolerance
+    # (the last difference is 0.1 x 0.9^198 |d|: e_0 = 1 / c and the distance 9 / c)
+    slow, d = _approach(1, 0.9, 200, rng)
+    last = 0.1 * 0.9**198 * np.abs(d).max()
+    assert find_cycle(slow, np.full(4, 2 * last), {}, rate=0.9)[0] == 0
+    assert find_cycle(slow, np.full(4, 20 * last), {}, rate=0.9)[0] == 1
+
+
+def test_settled_is_an_explicit_setting_and_fixed_the_default():
+    assert RunSettings().stop == "fixed"
+    with pytest.raises(ValueError, match=r"^settings\.stop: must be one of"):
+        RunSettings(stop="sometimes")
+    with pytest.raises(ValueError, match=r"^settings\.settle_rtol"):
+        RunSettings(settle_rtol=0)
