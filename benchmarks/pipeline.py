@@ -1,4 +1,6 @@
-"""Pipeline overhead and parallel speed-up, measured on this machine in one run.
+"""Pipeline overhead and parallel speed-up, measured on this machine in one run; and
+(``--paper``) the paper's studies with runs that stop when the motion has settled against the
+fixed-length reference, in the same invocation.
 
 For each configuration (the tiny test config, and a larger one: one full-size study at one
 omega) the pipeline runs from clean in a temporary copy of the project, once with -j1 and once
@@ -10,6 +12,20 @@ runs time only the per-value jobs and the gathering.
 
 "Time inside the kernel" is the sum of each value's kernel_seconds, recorded in its file.
 Last line: ``RESULT overhead_s_per_job=<x> speedup_j2=<y>`` (from the larger config).
+
+``--paper``: the paper's studies (config/config.yaml, ``only`` the four sweeps, convergence
+and the examples) run from clean at -j2 in two scratch copies, ``stop: fixed`` then ``stop:
+settled`` (the kernel compiled once, untimed), up to the analysed datasets and tables (figures,
+claims and the book are left out: they do not depend on the stop).  Then value by value: the
+motion label of the settled run must equal the fixed run's, and its Poincare samples lie
+within 1e-9 of each coordinate's range or inside the fixed run's own period-to-period band
+(cvbvs.solve.settle.record_deviation; the smallest coordinates wander by more than 1e-9 of
+their range in the fixed run itself).  Last line: ``RESULT paper_s=<settled wall>
+paper_fixed_s=<fixed wall> speedup_vs_fixed=<ratio> disk_mb=<settled results>
+disk_fixed_mb=<fixed results> kernel_ms_per_value=<settled> kernel_fixed_ms_per_value=<fixed>
+label_agreement=<fraction> max_poincare_dev=<max dev / range> max_dev_vs_own_band=<max dev /
+the fixed run's band> max_dev_vs_half=<max dev / the largest range of the coordinate's half
+of the state> samples_agree=<fraction of values within either bound>``.
 """
 
 from __future__ import annotations
@@ -52,7 +68,8 @@ def prepare(config: dict, where: Path) -> Path:
 
 
 def snakemake(where: Path, *args: str) -> float:
-    env = {**os.environ, "PYTHONPATH": str(where)}
+    env = {**os.environ, "PYTHONPATH": str(where),
+           "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"}
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "snakemake", "--directory", str(where), "-q",
                     "rules", *args], cwd=where, env=env, check=True, capture_output=True)
@@ -61,7 +78,7 @@ def snakemake(where: Path, *args: str) -> float:
 
 def kernel_target(where: Path) -> str:
     env = {**os.environ, "PYTHONPATH": str(where)}
-    code = ("from importlib.machinery import EXTENSION_SUFFIXES; from cvbvs import aot; "
+    code = ("from importlib.machinery import EXTENSION_SUFFIXES; from cvbvs.solve import aot; "
             "print(f'results/kernels/{aot.module_name()}{EXTENSION_SUFFIXES[0]}')")
     return subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
                           text=True, check=True).stdout.strip()
@@ -93,12 +110,133 @@ def measure(name: str, config: dict) -> dict:
     return out
 
 
+#: the paper's studies of config/config.yaml
+PAPER_ONLY = ["kbN", "mu", "fp", "dx", "convergence", "examples-kbN", "examples-mu",
+              "examples-fp", "examples-dx"]
+#: rules downstream of the analysed datasets and tables, left out of the paper timing
+NOT_TIMED = ["figure", "regime_map_figure", "continuation_figure", "claims", "parameters",
+             "book"]
+
+
+def paper_config(stop: str, trim: int | None = None) -> dict:
+    """The paper's studies with ``stop``; ``trim``: only the first values of each grid (a
+    smoke run)."""
+    full = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    if trim:
+        for study in full["studies"].values():
+            grid = study["grid"]
+            if "values" in grid:
+                grid["values"] = grid["values"][:trim]
+            elif "step" in grid:
+                grid["last"] = min(grid["last"], grid["first"] + trim - 1)
+    return {**full, "only": PAPER_ONLY, "settings": {**full["settings"], "stop": stop}}
+
+
+def disk_mb(results: Path) -> float:
+    files = [p for p in results.rglob("*") if p.is_file() and "kernels" not in p.parts]
+    return sum(p.stat().st_size for p in files) / 1e6
+
+
+def kernel_seconds(results: Path) -> tuple[float, int]:
+    files = list((results / "sims").rglob("*.npz"))
+    return sum(json.loads(str(np.load(f)["meta"]))["kernel_seconds"] for f in files), len(files)
+
+
+def compare_paper(fixed: Path, settled: Path) -> dict:
+    """Value by value: labels (analysed datasets) and Poincare samples (gathered datasets)."""
+    import xarray as xr
+
+    from cvbvs.solve.settle import record_deviation
+
+    n = same = within = 0
+    worst_range = worst_own = worst_half = 0.0
+    stops: dict[str, int] = {}
+    for a_fixed in sorted((fixed / "analysed").rglob("*.nc")):
+        rel = a_fixed.relative_to(fixed / "analysed")
+        with xr.open_dataset(a_fixed) as af, xr.open_dataset(settled / "analysed" / rel) as as_, \
+                xr.open_dataset(fixed / "datasets" / rel) as df, \
+                xr.open_dataset(settled / "datasets" / rel) as ds:
+            param = df.attrs["parameter"]
+            meanings = ds["stop_reason"].attrs["flag_meanings"].split()
+            for i in range(df.sizes[param]):
+                n += 1
+                same += int(str(af["motion_label"].values[i]) == str(as_["motion_label"].values[i]))
+                stop = meanings[int(ds["stop_reason"].values[i])]
+                stops[stop] = stops.get(stop, 0) + 1
+                pick = {param: i}
+                keep = np.isfinite(df["q_static"].isel(pick).values)  # this value's modes
+                pf = np.concatenate([df["poincare_displacement"].isel(pick).values[:, keep],
+                                     df["poincare_velocity"].isel(pick).values[:, keep]], axis=1)
+                ps = np.concatenate([ds["poincare_displacement"].isel(pick).values[:, keep],
+                                     ds["poincare_velocity"].isel(pick).values[:, keep]], axis=1)
+                dense = np.concatenate([df["displacement"].isel(pick).values[:, keep],
+                                        df["velocity"].isel(pick).values[:, keep]], axis=1)
+                if not (np.isfinite(pf).all() and np.isfinite(ps).all()):
+                    within += int(np.array_equal(pf, ps, equal_nan=True))
+                    continue
+                k = max(1, int(ds["settled_cycle_period"].values[i]))
+                dev = record_deviation(pf, ps, dense, k)
+                worst_range = max(worst_range, float(dev["range"].max()))
+                worst_own = max(worst_own, float(dev["own"].max()))
+                worst_half = max(worst_half, float(dev["half"].max()))
+                within += int(np.all((dev["range"] <= 1e-9) | (dev["own"] <= 1.0)))
+    return {"values": n, "label_agreement": same / n, "samples_agree": within / n,
+            "max_poincare_dev": worst_range, "max_dev_vs_own_band": worst_own,
+            "max_dev_vs_half": worst_half, "stops": stops}
+
+
+def measure_paper(workdir: str | None = None, trim: int | None = None) -> None:
+    if workdir:
+        Path(workdir).mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=workdir) as tmp:
+        runs = {}
+        for stop in ("fixed", "settled"):
+            where = Path(tmp) / stop
+            where.mkdir()
+            prepare(paper_config(stop, trim), where)
+            runs[stop] = where
+        kernel = kernel_target(runs["fixed"])
+        compile_s = snakemake(runs["fixed"], "-j2", kernel)
+        shutil.copytree(runs["fixed"] / "results", runs["settled"] / "results")
+        out = {"compile_s": compile_s}
+        for stop, where in runs.items():
+            out[f"{stop}_s"] = snakemake(where, "-j2", "--omit-from", *NOT_TIMED)
+            out[f"{stop}_mb"] = disk_mb(where / "results")
+            k, jobs = kernel_seconds(where / "results")
+            out[f"{stop}_kernel_ms"] = 1e3 * k / jobs
+            print(f"{stop:8s} {out[f'{stop}_s']:.1f} s  {out[f'{stop}_mb']:.0f} MB  kernel "
+                  f"{out[f'{stop}_kernel_ms']:.1f} ms per value ({jobs} values)", flush=True)
+        trees = {stop: where / "results" for stop, where in runs.items()}
+        if workdir:  # keep the two results trees for a look
+            for stop in runs:
+                trees[stop] = Path(shutil.move(trees[stop], Path(workdir) / f"results-{stop}"))
+        cmp = compare_paper(trees["fixed"], trees["settled"])
+    print(f"compared {cmp['values']} values; stops of the settled run: {cmp['stops']}")
+    print(f"RESULT paper_s={out['settled_s']:.1f} paper_fixed_s={out['fixed_s']:.1f} "
+          f"speedup_vs_fixed={out['fixed_s'] / out['settled_s']:.2f} "
+          f"disk_mb={out['settled_mb']:.0f} disk_fixed_mb={out['fixed_mb']:.0f} "
+          f"kernel_ms_per_value={out['settled_kernel_ms']:.1f} "
+          f"kernel_fixed_ms_per_value={out['fixed_kernel_ms']:.1f} "
+          f"label_agreement={cmp['label_agreement']:.4f} "
+          f"max_poincare_dev={cmp['max_poincare_dev']:.2e} "
+          f"max_dev_vs_own_band={cmp['max_dev_vs_own_band']:.2f} "
+          f"max_dev_vs_half={cmp['max_dev_vs_half']:.2e} "
+          f"samples_agree={cmp['samples_agree']:.4f}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--values", type=int, default=139,
                         help="values of the larger config (default: the full kbN grid, 139)")
     parser.add_argument("--quick", action="store_true", help="a smoke run (20 values)")
+    parser.add_argument("--paper", action="store_true",
+                        help="the paper's studies, settled against fixed-length runs")
+    parser.add_argument("--workdir", help="--paper: keep the results trees here")
+    parser.add_argument("--trim", type=int, help="--paper: the first N values of each grid")
     args = parser.parse_args()
+    if args.paper:
+        measure_paper(args.workdir, args.trim)
+        return
     tiny = yaml.safe_load((ROOT / ".test" / "config" / "config.yaml").read_text())
     measure("tiny", tiny)
     big = measure("larger", larger_config(20 if args.quick else args.values))

@@ -193,10 +193,14 @@ def record_deviation(fixed: np.ndarray, samples: np.ndarray, fixed_dense: np.nda
     "range": max |difference| / the coordinate's range over ``fixed_dense``; "own": max
     |difference| / the fixed run's own spread on a period-k cycle, the largest range of its
     samples of one phase (its rounding noise; <= 1: inside the band the fixed run wanders
-    in).  NaN-free inputs."""
+    in); "half": max |difference| / the largest range of the coordinate's half of the state
+    (displacements or velocities).  NaN-free inputs."""
     diff = np.abs(samples - fixed).max(axis=0)
     rng = np.ptp(fixed_dense, axis=0)
+    m = rng.size // 2
+    half = np.r_[np.full(m, rng[:m].max()), np.full(rng.size - m, rng[m:].max())]
     own = np.max([np.ptp(fixed[j::k], axis=0) for j in range(min(k, fixed.shape[0]))], axis=0)
     with np.errstate(divide="ignore", invalid="ignore"):
         return {"range": np.where(diff == 0, 0.0, diff / rng),
-                "own": np.where(diff == 0, 0.0, diff / own)}
+                "own": np.where(diff == 0, 0.0, diff / own),
+                "half": np.where(diff == 0, 0.0, diff / half)}
