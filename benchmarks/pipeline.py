@@ -185,6 +185,70 @@ def compare_paper(fixed: Path, settled: Path) -> dict:
             "max_dev_vs_half": worst_half, "stops": stops}
 
 
+def _study_omega(args) -> dict:
+    """Every value of one study at one omega, fixed and settled in turn (interleaved, so that
+    the load falls on both alike), gathered and analysed as the pipeline does into
+    ``where``/<stop>/datasets|analysed/<study>/omega<w>.nc; returns the kernel seconds."""
+    from cvbvs.analysis.study import analyse_study
+    from cvbvs.pipeline.dataset import write_netcdf
+    from cvbvs.pipeline.gather import study_dataset
+    from cvbvs.pipeline.pointfile import write_point_npz
+
+    study, omega, where = args
+    files: dict[str, list] = {"fixed": [], "settled": []}
+    kernel = {"fixed": 0.0, "settled": 0.0}
+    for point in study.points(omega):
+        for stop in files:
+            result = point.job().updated(settings={"stop": stop}).run()
+            kernel[stop] += result.wall_time
+            path = where / stop / "sims" / study.name / point.omega_key / f"{point.key}.npz"
+            files[stop].append(write_point_npz(result, path))
+    for stop, paths in files.items():
+        spec = {**study.to_dict(), "settings": {**study.settings, "stop": stop}}
+        ds = study_dataset(paths, study.parameter, spec)
+        name = f"omega{paths_key(omega)}.nc"
+        write_netcdf(ds, where / stop / "datasets" / study.name / name)
+        write_netcdf(analyse_study(ds), where / stop / "analysed" / study.name / name)
+    return {"kernel": kernel, "values": len(files["fixed"])}
+
+
+def paths_key(omega: float) -> str:
+    from cvbvs.pipeline.paths import format_number
+
+    return format_number(omega)
+
+
+def compare_paper_values(trim: int | None = None) -> None:
+    """Every value of the paper's studies, fixed and settled, in this process and one more
+    (no pipeline): labels, samples and kernel time."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from cvbvs.pipeline.studies import load_studies
+
+    studies = load_studies(paper_config("fixed", trim))
+    with tempfile.TemporaryDirectory() as tmp:
+        where = Path(tmp)
+        work = [(s, w, where) for name, s in studies.items() if name in PAPER_ONLY
+                for w in s.omegas]
+        start = time.perf_counter()
+        with ProcessPoolExecutor(2) as pool:
+            done = list(pool.map(_study_omega, work))
+        wall = time.perf_counter() - start
+        cmp = compare_paper(where / "fixed", where / "settled")
+    n = sum(d["values"] for d in done)
+    k = {stop: sum(d["kernel"][stop] for d in done) for stop in ("fixed", "settled")}
+    print(f"compared {cmp['values']} values in {wall:.0f} s; stops of the settled run: "
+          f"{cmp['stops']}")
+    print(f"RESULT values={n} kernel_ms_per_value={1e3 * k['settled'] / n:.1f} "
+          f"kernel_fixed_ms_per_value={1e3 * k['fixed'] / n:.1f} "
+          f"kernel_speedup={k['fixed'] / k['settled']:.2f} "
+          f"label_agreement={cmp['label_agreement']:.4f} "
+          f"max_poincare_dev={cmp['max_poincare_dev']:.2e} "
+          f"max_dev_vs_own_band={cmp['max_dev_vs_own_band']:.2f} "
+          f"max_dev_vs_half={cmp['max_dev_vs_half']:.2e} "
+          f"samples_agree={cmp['samples_agree']:.4f}")
+
+
 def measure_paper(workdir: str | None = None, trim: int | None = None) -> None:
     if workdir:
         Path(workdir).mkdir(parents=True, exist_ok=True)
@@ -233,7 +297,13 @@ def main() -> None:
                         help="the paper's studies, settled against fixed-length runs")
     parser.add_argument("--workdir", help="--paper: keep the results trees here")
     parser.add_argument("--trim", type=int, help="--paper: the first N values of each grid")
+    parser.add_argument("--paper-values", action="store_true",
+                        help="every value of the paper's studies, settled against fixed, "
+                             "simulated in-process (no pipeline): labels, samples, kernel")
     args = parser.parse_args()
+    if args.paper_values:
+        compare_paper_values(args.trim)
+        return
     if args.paper:
         measure_paper(args.workdir, args.trim)
         return

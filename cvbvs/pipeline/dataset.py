@@ -177,12 +177,18 @@ def stop_reason_attributes(ds) -> None:
 
 
 def write_netcdf(ds, path: str | os.PathLike) -> Path:
-    """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename)."""
+    """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename).
+
+    Numeric arrays are deflated (zlib level 1 with the shuffle filter, lossless): a settled
+    run's record repeats one cycle, which compresses ~6-fold."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    encoding = {name: {"zlib": True, "complevel": 1, "shuffle": True}
+                for name, var in ds.variables.items()
+                if var.dtype.kind in "fiu" and var.ndim and not var.encoding.get("zlib")}
     try:
-        ds.to_netcdf(tmp, engine="netcdf4")
+        ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
         os.replace(tmp, path)
     finally:
         if tmp.exists():

@@ -1,4 +1,5 @@
-"""The light per-value file of a sweep job (.npz): written with numpy only, so that a job
+"""The light per-value file of a sweep job (.npz, deflated: a settled run's record repeats one
+cycle, which compresses ~10-fold): written with numpy only, so that a job
 imports neither xarray nor netCDF4; :func:`cvbvs.pipeline.gather.study_dataset` gathers them.
 """
 
@@ -45,7 +46,7 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
         with open(tmp, "wb") as fh:
-            np.savez(fh, poincare=result.poincare, dense=result.dense,
+            np.savez_compressed(fh, poincare=result.poincare, dense=result.dense,
                      poincare_time=result.poincare_time, dense_time=result.dense_time,
                      q_static=static_equilibrium(result.system), log_growth=result.log_growth,
                      meta=np.array(json.dumps(meta)))
