@@ -16,6 +16,8 @@ import numpy as np
 #: per-value variables of an analysed study dataset that the map keeps
 MAP_VARIABLES = ("motion", "motion_period", "lyapunov_per_period", "lyapunov_converged",
                  "status", "spectrum_continuous_fraction")
+#: what :func:`regime_map` reads of each analysed dataset (with the gathered one merged in)
+MAP_INPUTS = MAP_VARIABLES + ("displacement_min", "displacement_max")
 
 
 def regime_map(datasets) -> "xarray.Dataset":

@@ -201,6 +201,48 @@ def analyse_study(ds, *, component_dof: str = "yb1", dofs=None, lyapunov=None,
     return res
 
 
+#: attribute of an analysed file: the gathered study dataset it analyses, relative to it.  An
+#: analysed file holds only the analysis (the record stays in the gathered file, once);
+#: :func:`open_analysed` merges the two.
+GATHERED_ATTRIBUTE = "gathered_dataset"
+
+
+def analysed_file_content(ds, analysis, gathered_relative: str):
+    """What an analysed file stores: ``analysis`` (of the gathered dataset ``ds``) with the
+    gathered dataset's attributes, the analysis's own, and the path of the gathered file
+    relative to the analysed one."""
+    out = analysis.copy()
+    out.attrs = {**ds.attrs, **analysis.attrs, GATHERED_ATTRIBUTE: gathered_relative}
+    return out
+
+
+def open_analysed(path, variables=None):
+    """An analysed dataset with the gathered study dataset it analyses merged in, loaded
+    (attributes: the gathered file's, then the analysed file's).  ``variables``: only those
+    of them that are present (coordinates come along)."""
+    from pathlib import Path
+
+    import xarray as xr
+
+    def pick(ds, skip=()):
+        names = [v for v in (ds.data_vars if variables is None else variables)
+                 if v in ds.data_vars and v not in skip]
+        return ds[names].load()
+
+    path = Path(path)
+    with xr.open_dataset(path) as a:
+        analysis, attrs = pick(a), dict(a.attrs)
+    gathered = attrs.get(GATHERED_ATTRIBUTE)
+    if not gathered:  # a file that holds both (written by hand or by older code)
+        analysis.attrs = attrs
+        return analysis
+    with xr.open_dataset(path.parent / gathered) as g:
+        base, base_attrs = pick(g, skip=analysis.data_vars), dict(g.attrs)
+    out = xr.merge([base, analysis], combine_attrs="override")
+    out.attrs = {**base_attrs, **attrs}
+    return out
+
+
 def analyse_file(path, **kwargs):
     """Open a study NetCDF file and analyse it (see :func:`analyse_study`)."""
     import xarray as xr

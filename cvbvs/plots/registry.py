@@ -39,11 +39,11 @@ FIGURES: dict[str, tuple[Callable, str]] = {
 
 
 def load(path: str | Path):
-    """A study dataset read into memory (the file is closed again)."""
-    import xarray as xr
+    """An analysed study dataset, with the gathered one it analyses, read into memory (the
+    files are closed again)."""
+    from ..analysis.study import open_analysed
 
-    with xr.open_dataset(path) as ds:
-        return ds.load()
+    return open_analysed(path)
 
 
 def _as_dataset(obj):

@@ -3,6 +3,7 @@
 
 
 rule analyse_study:
+    priority: PRIORITY["results"]
     conda:
         ENV
     input:
@@ -20,6 +21,7 @@ rule analyse_study:
 
 
 rule table:
+    priority: PRIORITY["results"]
     conda:
         ENV
     input:

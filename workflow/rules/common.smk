@@ -47,6 +47,11 @@ CORE_FINGERPRINT = paths.CORE_FINGERPRINT
 # The software of every rule, for `snakemake --use-conda` (the same pinned requirements).
 ENV = "../envs/cvbvs.yaml"
 
+# Results first (issue 12): once a study's values are done, its dataset, analysis, tables and
+# figures run before further simulations; per-value simulations (the paper's studies and the
+# extensions) before the batched ones (maps, continuation chains); the book last.
+PRIORITY = {"results": 30, "values": 20, "batches": 0}
+
 KERNEL_DIR = paths.KERNEL_DIR
 if config["kernel"] == "aot":
     KERNEL = f"{KERNEL_DIR}/{aot.module_name()}{EXTENSION_SUFFIXES[0]}"

@@ -3,6 +3,7 @@
 
 
 rule figure:
+    priority: PRIORITY["results"]
     conda:
         ENV
     input:

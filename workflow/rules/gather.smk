@@ -2,6 +2,7 @@
 
 
 rule gather_study:
+    priority: PRIORITY["results"]
     conda:
         ENV
     input:

@@ -42,6 +42,7 @@ rule core_fingerprint:
 rule simulate_batch:
     """Several points in one process (a study's ``batch``, or a continuation chain): one
     .npz per point in the batch's directory."""
+    priority: PRIORITY["batches"]
     conda:
         ENV
     input:
@@ -65,6 +66,7 @@ rule simulate_batch:
 
 rule simulate_value:
     """One point: writes Poincare samples, the dense record and the status to a light .npz."""
+    priority: PRIORITY["values"]
     conda:
         ENV
     input:

@@ -5,12 +5,12 @@ import tempfile
 from pathlib import Path
 
 from cvbvs.analysis.tables import write_table
-from cvbvs.pipeline.dataset import open_dataset
+from cvbvs.analysis.study import open_analysed
 
 with open(snakemake.log[0], "w") as log:  # noqa: F821  (snakemake injects this object)
     sys.stderr = log
     table = int(snakemake.wildcards.n)  # noqa: F821
-    analyses = [open_dataset(p) for p in snakemake.input.analysed]  # noqa: F821
+    analyses = [open_analysed(p) for p in snakemake.input.analysed]  # noqa: F821
     with tempfile.TemporaryDirectory(dir=Path(snakemake.output.csv).parent) as tmp:  # noqa: F821
         written = write_table(analyses, table, tmp)
         for kind, path in written.items():

@@ -25,14 +25,11 @@ CLAIM_VARIABLES = ("motion", "displacement_max", "displacement_min", "yb_midspan
 
 
 def open_analysed(path: str | Path, variables: Iterable[str]):
-    """The listed variables (those present) of an analysed dataset, loaded, with its attrs."""
-    import xarray as xr
+    """The listed variables (those present) of an analysed dataset and the gathered one it
+    analyses, loaded, with their attrs."""
+    from ...analysis.study import open_analysed as merged
 
-    with xr.open_dataset(path) as ds:
-        keep = [v for v in variables if v in ds.variables]
-        out = ds[keep].load()
-    out.attrs = dict(ds.attrs)
-    return out
+    return merged(path, list(variables))
 
 
 @dataclass
