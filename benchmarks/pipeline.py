@@ -129,6 +129,9 @@ def paper_config(stop: str, trim: int | None = None) -> dict:
                 grid["values"] = grid["values"][:trim]
             elif "step" in grid:
                 grid["last"] = min(grid["last"], grid["first"] + trim - 1)
+            for spaced in (grid, study["omegas"]):  # a map's {from, to, num}
+                if isinstance(spaced, dict) and "num" in spaced:
+                    spaced["num"] = min(spaced["num"], trim)
     return {**full, "only": PAPER_ONLY, "settings": {**full["settings"], "stop": stop}}
 
 
@@ -218,18 +221,23 @@ def paths_key(omega: float) -> str:
     return format_number(omega)
 
 
-def compare_paper_values(trim: int | None = None) -> None:
-    """Every value of the paper's studies, fixed and settled, in this process and one more
-    (no pipeline): labels, samples and kernel time."""
+def compare_paper_values(trim: int | None = None, names: list | None = None) -> None:
+    """Every value of the paper's studies (or of the studies ``names``: e.g. the maps, whose
+    values start from rest each), fixed and settled, in this process and one more (no
+    pipeline): labels, samples and kernel time."""
     from concurrent.futures import ProcessPoolExecutor
 
     from cvbvs.pipeline.studies import load_studies
 
-    studies = load_studies(paper_config("fixed", trim))
+    config = paper_config("fixed", trim)
+    if names:
+        config["only"] = list(names)
+    studies = load_studies(config)
     with tempfile.TemporaryDirectory() as tmp:
         where = Path(tmp)
-        work = [(s, w, where) for name, s in studies.items() if name in PAPER_ONLY
-                for w in s.omegas]
+        chosen = names or PAPER_ONLY
+        work = [(s, w, where) for name, s in studies.items() if name in chosen
+                for w in s.omegas if not s.continuation]
         start = time.perf_counter()
         with ProcessPoolExecutor(2) as pool:
             done = list(pool.map(_study_omega, work))
@@ -300,9 +308,11 @@ def main() -> None:
     parser.add_argument("--paper-values", action="store_true",
                         help="every value of the paper's studies, settled against fixed, "
                              "simulated in-process (no pipeline): labels, samples, kernel")
+    parser.add_argument("--studies", nargs="+",
+                        help="--paper-values: these studies instead (e.g. the maps)")
     args = parser.parse_args()
     if args.paper_values:
-        compare_paper_values(args.trim)
+        compare_paper_values(args.trim, args.studies)
         return
     if args.paper:
         measure_paper(args.workdir, args.trim)
