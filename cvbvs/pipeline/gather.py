@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from .dataset import (PARAMETERS, STUDY_VARIABLES, VARIABLES, _attrs, _lyapunov_attributes,
-                      dof_names, lyapunov_variables, provenance)
+                      dof_names, lyapunov_variables, provenance, stop_reason_attributes)
 
 
 def read_study_points(paths: list, study: dict[str, Any]) -> list:
@@ -84,6 +84,8 @@ def _per_value(records, key: str) -> np.ndarray:
 
 def _data_variables(records, parameter: str, n_max: int, q_dense, growth, lyapunov) -> dict:
     """The study dataset's data variables (dims, values), in the file's order."""
+    from ..solve.simulate import STOP_REASONS
+
     m_max = n_max + 2
     ok = np.array([meta["status"] == "ok" for _, meta in records])
     coeffs = [meta["coefficients"] for _, meta in records]
@@ -111,6 +113,12 @@ def _data_variables(records, parameter: str, n_max: int, q_dense, growth, lyapun
             [np.nan if m.get("continued_from") is None else m["continued_from"][parameter]
              for _, m in records], dtype=float)),
         "omega_tau": (parameter, _per_value(records, "omega_tau")),
+        "periods_integrated": (parameter, np.array(
+            [m["periods_integrated"] for _, m in records], dtype=np.int32)),
+        "stop_reason": (parameter, np.array(
+            [STOP_REASONS.index(m["stop_reason"]) for _, m in records], dtype=np.int8)),
+        "settled_cycle_period": (parameter, np.array(
+            [m["cycle_period"] for _, m in records], dtype=np.int8)),
         "displacement_min": ((parameter, "dof"), np.nanmin(q_dense, axis=1)),
         "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
         "lyapunov_log_growth": ((parameter, "lyapunov_period"), growth),
@@ -149,6 +157,7 @@ def _describe(ds, parameter: str) -> None:
     ds["status"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
                               flag_meanings="ok unbounded")
     _lyapunov_attributes(ds)
+    stop_reason_attributes(ds)
     # padded to the longest run (up to lyapunov_max_periods): mostly NaN, which compresses
     ds["lyapunov_log_growth"].encoding.update(zlib=True, complevel=4)
 

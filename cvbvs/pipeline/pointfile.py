@@ -1,4 +1,5 @@
-"""The light per-value file of a sweep job (.npz): written with numpy only, so that a job
+"""The light per-value file of a sweep job (.npz, deflated: a settled run's record repeats one
+cycle, which compresses ~10-fold): written with numpy only, so that a job
 imports neither xarray nor netCDF4; :func:`cvbvs.pipeline.gather.study_dataset` gathers them.
 """
 
@@ -11,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from .dataset import run_length
 from .paths import regenerate_command
 
 POINT_ARRAYS = ("poincare", "dense", "poincare_time", "dense_time", "q_static", "log_growth")
@@ -34,6 +36,7 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
         "kernel_seconds": float(result.wall_time),
         "spec": job,  # the key of the file format, kept: the point's job
         "continued_from": result.continued_from,
+        **run_length(result),
     }
     if result.settings.lyapunov:
         from ..analysis.lyapunov import summary
@@ -43,7 +46,7 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
         with open(tmp, "wb") as fh:
-            np.savez(fh, poincare=result.poincare, dense=result.dense,
+            np.savez_compressed(fh, poincare=result.poincare, dense=result.dense,
                      poincare_time=result.poincare_time, dense_time=result.dense_time,
                      q_static=static_equilibrium(result.system), log_growth=result.log_growth,
                      meta=np.array(json.dumps(meta)))
@@ -56,7 +59,7 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
 
 #: Keys every per-value file's metadata carries (see :func:`write_point_npz`).
 META_KEYS = ("status", "stopped_at_period", "profile", "overrides", "settings", "coefficients",
-             "omega_tau", "kernel_seconds")
+             "omega_tau", "kernel_seconds", "periods_integrated", "stop_reason", "cycle_period")
 
 
 class PointFileError(ValueError):
