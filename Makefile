@@ -1,20 +1,29 @@
-# One-command entry points.  `make reproduce` and `make test` create the environment in .venv
-# (from the pinned requirements.txt) when it is missing or out of date, then run.
+# One-command entry points.  `make paper`, `make reproduce` and `make test` create the
+# environment in .venv (from the pinned requirements.txt) when it is missing or out of date,
+# then run.  Times and disk use of each target: README, "Quick start".
 PYTHON ?= python3
 VENV   ?= .venv
 BIN     = $(VENV)/bin
 JOBS   ?= 2
+# The pinned numpy 2.4.6 and scipy 1.17.1 have wheels for Python >= 3.11 only.
+PYTHON_FLOOR = 3.11
 
-.PHONY: env reproduce demo test test-all bench clean-results
+.PHONY: env paper reproduce demo test test-all bench clean-results
 
 env: $(VENV)/.installed
 
 $(VENV)/.installed: requirements.txt pyproject.toml
+	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < tuple(map(int, "$(PYTHON_FLOOR)".split("."))))' \
+	  || { echo "cvbvs needs Python >= $(PYTHON_FLOOR) (the pinned numpy and scipy have no wheels for older ones);" \
+	            "$(PYTHON) is $$($(PYTHON) --version 2>&1). Use e.g.: make env PYTHON=python3.11" >&2; exit 1; }
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -r requirements.txt
-	$(BIN)/python -m pip install --quiet --no-deps -e .
+	$(BIN)/python -m pip install --upgrade pip
+	$(BIN)/python -m pip install -r requirements.txt
+	$(BIN)/python -m pip install --no-deps -e .
 	touch $@
+
+paper: env
+	. $(BIN)/activate && snakemake -j$(JOBS) --configfile config/paper.yaml
 
 reproduce: env
 	. $(BIN)/activate && snakemake -j$(JOBS)

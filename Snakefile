@@ -4,9 +4,9 @@
 #        -> analysed datasets (results/analysed) -> tables and figures (results/tables, figures)
 # The physics lives in the cvbvs package; the rules only call it.
 
-configfile: "config/config.yaml"
-
-
+# The config: config/config.yaml, then any --configfile, then --config, read by
+# cvbvs.pipeline.config.load_config in workflow/rules/common.smk (strictly: a duplicated key
+# is an error; not by Snakemake's `configfile:`, which would drop it without a word).
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/gather.smk"

@@ -9,6 +9,15 @@ between identical runs (wall time, the software's provenance).  Every table (``t
 byte for byte.  A file in one tree only is a difference.
 
 Last line: ``RESULT identical_files=N differing=M``; the differences are listed above it.
+
+An encoding change (issue 16's CF fixes) changes the files but must change no value:
+
+    python benchmarks/compare_results.py A B --decoded --renamed time=sample
+
+compares the decoded values (int64 -> int32 and a string coordinate stored as characters are
+then the same values; the dtypes that changed are listed, not counted as differences),
+after renaming A's dimensions and variables as stated, and skips the ``history`` attribute
+that B adds.
 """
 
 from __future__ import annotations
@@ -47,12 +56,35 @@ def _same_attrs(a: dict, b: dict, skip=()) -> list[str]:
     return out
 
 
-def compare_datasets(path_a: Path, path_b: Path) -> list[str]:
+#: what an encoding change may change in a variable's attributes (xarray moves these)
+ENCODING_ATTRS = ("_FillValue", "_Encoding", "dtype")
+NOTES: list[str] = []  #: dtype changes seen with --decoded (reported, not differences)
+
+
+def _same_values(name: str, a, b) -> bool:
+    """Decoded values equal, whatever the storage dtype (int64 vs int32, str vs chars)."""
+    a, b = np.asarray(a), np.asarray(b)
+    if a.dtype != b.dtype:
+        NOTES.append(f"{name}: {a.dtype} -> {b.dtype}")
+        if a.dtype.kind in "iu" and b.dtype.kind in "iu":
+            return a.shape == b.shape and bool(np.array_equal(a, b))
+        if a.dtype.kind in "OUS" and b.dtype.kind in "OUS":
+            return a.shape == b.shape and [str(x) for x in a.ravel()] == \
+                [str(x) for x in b.ravel()]
+        return False
+    return _same_array(a, b)
+
+
+def compare_datasets(path_a: Path, path_b: Path, decoded: bool = False,
+                     renamed: dict | None = None) -> list[str]:
     import xarray as xr
 
-    with xr.open_dataset(path_a, decode_cf=False) as a, \
-            xr.open_dataset(path_b, decode_cf=False) as b:
-        problems = _same_attrs(a.attrs, b.attrs, VOLATILE_ATTRS)
+    with xr.open_dataset(path_a, decode_cf=decoded) as a, \
+            xr.open_dataset(path_b, decode_cf=decoded) as b:
+        if renamed:
+            a = a.rename({k: v for k, v in renamed.items() if k in a.variables or k in a.dims})
+        skip = VOLATILE_ATTRS + (("history",) if decoded else ())
+        problems = _same_attrs(a.attrs, b.attrs, skip)
         for name in sorted(set(a.variables) | set(b.variables)):
             if name not in a.variables or name not in b.variables:
                 problems.append(f"variable {name!r} in one file only")
@@ -60,9 +92,11 @@ def compare_datasets(path_a: Path, path_b: Path) -> list[str]:
             va, vb = a[name], b[name]
             if va.dims != vb.dims:
                 problems.append(f"{name}: dims {va.dims} vs {vb.dims}")
-            elif not _same_array(va.values, vb.values):
+            elif not (_same_values(name, va.values, vb.values) if decoded
+                      else _same_array(va.values, vb.values)):
                 problems.append(f"{name}: values differ")
-            problems += [f"{name}: {p}" for p in _same_attrs(va.attrs, vb.attrs)]
+            problems += [f"{name}: {p}" for p in _same_attrs(
+                va.attrs, vb.attrs, ENCODING_ATTRS if decoded else ())]
     return problems
 
 
@@ -79,14 +113,20 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("a", type=Path)
     ap.add_argument("b", type=Path)
+    ap.add_argument("--decoded", action="store_true",
+                    help="compare decoded values: an encoding change (dtype, storage) is no "
+                         "difference")
+    ap.add_argument("--renamed", action="append", default=[], metavar="OLD=NEW",
+                    help="a dimension or variable of A called NEW in B")
     args = ap.parse_args(argv)
+    renamed = dict(item.split("=", 1) for item in args.renamed)
     fa, fb = files(args.a), files(args.b)
     identical, differing = 0, 0
     for rel in sorted(set(fa) | set(fb)):
         if rel not in fa or rel not in fb:
             problems = [f"only in {args.a if rel in fa else args.b}"]
         elif rel.endswith(".nc"):
-            problems = compare_datasets(fa[rel], fb[rel])
+            problems = compare_datasets(fa[rel], fb[rel], args.decoded, renamed)
         else:
             problems = [] if fa[rel].read_bytes() == fb[rel].read_bytes() else ["bytes differ"]
         if problems:
@@ -96,6 +136,8 @@ def main(argv=None) -> int:
                 print(f"    {p}")
         else:
             identical += 1
+    for note in sorted(set(NOTES)):
+        print(f"dtype changed (same values): {note}")
     print(f"RESULT identical_files={identical} differing={differing}")
     return 1 if differing or not identical else 0
 

@@ -13,11 +13,11 @@ kernel: aot
 # Every study below is still validated; an unknown name is an error.  Absent: all studies.
 # only: [kbN]
 
-# Run settings of every point (cvbvs.solve.simulate.RunSettings); a study may override them.
+# Run settings of every point; a study may override them.  The first four are the defaults of
+# cvbvs.solve.simulate.RunSettings (their one home, with the reasons; `cvbvs point` uses
+# them too), written out so that every job records them; tests/test_newcomer.py checks that
+# they agree.  The diagnostic studies set their own transient.
 settings:
-  # The literal profile's slowest mode decays by a factor e^-1.5 (omega = 3.15) to e^-4.8
-  # (omega = 1.07) per forcing period (its largest Lyapunov exponent), so after 200 periods a
-  # transient is below 1e-100 of where it started.  The diagnostic studies set their own.
   transient_periods: 200
   sampled_periods: 200
   steps_per_period: 512

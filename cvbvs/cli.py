@@ -48,7 +48,8 @@ def _parse_sets(items: list[str]) -> dict:
 
 
 def _progress_printer(enabled: bool):
-    if not enabled:
+    """A ``\\r`` progress bar on stderr -- only on a terminal (in a log it is noise)."""
+    if not enabled or not sys.stderr.isatty():
         return None
     start = time.perf_counter()
 
@@ -63,25 +64,72 @@ def _progress_printer(enabled: bool):
     return show
 
 
+class UsageError(ValueError):
+    """A command-line argument that cannot work (checked before any integration)."""
+
+
+def _writable(path, directory: bool = False) -> None:
+    """Refuse an output path that cannot be written, before the simulation runs: a
+    directory where a file is wanted (or the reverse), or a place without write access."""
+    import os
+    from pathlib import Path
+
+    path = Path(path)
+    if path.exists():
+        if directory and not path.is_dir():
+            raise UsageError(f"-o {path}: exists and is not a directory")
+        if not directory and path.is_dir():
+            raise UsageError(f"-o {path}: is a directory (give a file name, e.g. "
+                             f"{path / 'point.nc'})")
+        if not os.access(path, os.W_OK):
+            raise UsageError(f"-o {path}: not writable (permission denied)")
+        parent = path if directory else path.parent  # (a file is replaced by a rename)
+    else:
+        parent = path.parent
+    while not parent.exists():  # missing folders are made; the first existing one must do
+        parent = parent.parent
+    if not parent.is_dir():
+        raise UsageError(f"-o {path}: {parent} is not a directory")
+    import tempfile
+
+    try:  # the real test (os.access says yes to root on a read-only file system)
+        with tempfile.TemporaryFile(dir=parent):
+            pass
+    except OSError as err:
+        raise UsageError(f"-o {path}: cannot create files in {parent} "
+                         f"({os.strerror(err.errno) if err.errno else err})") from None
+
+
+def _warm_up(job) -> float:
+    """Seconds to compile (or load from numba's cache) the JIT kernel, by running one period
+    of ``job``, so that the kernel time reported for the run itself excludes it.  The
+    ahead-of-time kernel of the pipeline needs none (0)."""
+    from .solve.integrate import kernel
+
+    if kernel()[1] != "jit":
+        return 0.0
+    start = time.perf_counter()
+    job.updated(settings={"transient_periods": 0, "sampled_periods": 1,
+                          "dense_periods": None}).run()
+    return time.perf_counter() - start
+
+
 def cmd_point(args) -> int:
-    from .model.profile import ProfileError
     from .pipeline.jobs import PointJob
     from .solve.simulate import split_arguments
 
+    _writable(args.output)
     job = PointJob.from_json(args.job) if args.job else PointJob(profile=args.profile)
     flags = {
         "transient_periods": args.transient, "sampled_periods": args.sampled,
         "steps_per_period": args.steps_per_period, "dense_per_period": args.dense_per_period,
         "method": args.method,
     }
-    try:
-        overrides, settings = split_arguments(_parse_sets(args.set))  # --set wins
-        job = job.updated(overrides, {**settings,
-                                      **{k: v for k, v in flags.items() if v is not None}})
-        result = job.run(progress=_progress_printer(not args.quiet))
-    except ProfileError as err:
-        print(f"cvbvs point: {err}", file=sys.stderr)
-        return 2
+    overrides, settings = split_arguments(_parse_sets(args.set))  # --set wins
+    job = job.updated(overrides, {**settings,
+                                  **{k: v for k, v in flags.items() if v is not None}})
+    compile_seconds = _warm_up(job)
+    result = job.run(progress=_progress_printer(not args.quiet))
     if str(args.output).endswith(".npz"):
         # the light per-value format of a sweep: numpy only, no xarray/netCDF4 import
         from .pipeline.pointfile import write_point_npz
@@ -90,33 +138,45 @@ def cmd_point(args) -> int:
     else:
         from .pipeline.dataset import point_dataset, write_netcdf
 
-        path = write_netcdf(point_dataset(result), args.output)
+        path = write_netcdf(point_dataset(result), args.output, step="cvbvs point")
     if not args.quiet:
         p = result.poincare[:, 1]
-        print(f"status {result.status}; {result.steps} steps in {result.wall_time:.2f} s; "
+        print(f"status {result.status}; {result.steps} steps in {result.wall_time:.2f} s "
+              f"(numba compilation before it: {compile_seconds:.2f} s); "
               f"y2 Poincare samples in [{p.min():.4e}, {p.max():.4e}]; wrote {path}")
     # An unbounded trajectory is a result, not a failure: it is recorded in the file.
     return 0
 
 
 def cmd_batch(args) -> int:
-    """A batch of points (a sweep job): one light .npz per point in the output directory."""
+    """A batch of points (a sweep job): one light .npz per point in the output directory;
+    a line per point on stderr (the job's log: progress counted in values, not jobs)."""
     from pathlib import Path
 
-    from .model.profile import ProfileError
     from .pipeline.jobs import BatchJob
     from .pipeline.pointfile import write_point_npz
 
+    _writable(args.output, directory=True)
+    job = BatchJob.from_json(args.job)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
-    try:
-        for key, point_job, result in BatchJob.from_json(args.job).run():
-            write_point_npz(result, out / f"{key}.npz", job=point_job.to_json())
-            if not args.quiet:
-                print(f"{key}: {result.status} ({result.wall_time:.2f} s)")
-    except ProfileError as err:
-        print(f"cvbvs batch: {err}", file=sys.stderr)
-        return 2
+    start, n = time.perf_counter(), len(job.points)
+    for i, (key, point_job, result) in enumerate(job.run(), 1):
+        write_point_npz(result, out / f"{key}.npz", job=point_job.to_json())
+        if not args.quiet:
+            print(f"[{i}/{n}] {key}: {result.status} (kernel {result.wall_time:.2f} s, "
+                  f"{time.perf_counter() - start:.1f} s so far)", file=sys.stderr, flush=True)
+    return 0
+
+
+def cmd_check(args) -> int:
+    """Validate pipeline config files as the workflow will, without Snakemake."""
+    from .pipeline.config import check_config, load_config
+
+    files = args.configfile or ["config/config.yaml"]
+    studies = check_config(load_config(files))
+    n = sum(len(s.values) * len(s.omegas) for s in studies.values())
+    print(f"{', '.join(map(str, files))}: valid; {len(studies)} studies, {n} values")
     return 0
 
 
@@ -124,7 +184,7 @@ def cmd_profile(args) -> int:
     from .model.dimensionless import report
     from .model.system import assemble, linearise
     from .model.dimensionless import coefficients
-    from .model.profile import ProfileError, builtin_profiles, describe_fields, load_profile
+    from .model.profile import builtin_profiles, describe_fields, load_profile
 
     if args.action == "list":
         print("\n".join(builtin_profiles()))
@@ -132,14 +192,10 @@ def cmd_profile(args) -> int:
     if args.action == "fields":
         print(describe_fields())
         return 0
-    try:
-        profile = load_profile(args.name)
-        kwargs = _parse_sets(args.set)
-        values = report(profile, **kwargs)
-        lin = linearise(assemble(coefficients(profile, **kwargs)))
-    except ProfileError as err:
-        print(f"cvbvs profile: {err}", file=sys.stderr)
-        return 2
+    profile = load_profile(args.name)
+    kwargs = _parse_sets(args.set)
+    values = report(profile, **kwargs)
+    lin = linearise(assemble(coefficients(profile, **kwargs)))
     print(profile.to_yaml())
     print("# dimensionless values implied")
     for key, value in values.items():
@@ -153,6 +209,8 @@ def cmd_profile(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .solve.simulate import RunSettings
+
     parser = argparse.ArgumentParser(
         prog="cvbvs",
         description="Coupled vehicle-bridge vibration system (Zhou et al. 2016): simulate "
@@ -171,14 +229,17 @@ def build_parser() -> argparse.ArgumentParser:
                             "(default: literal)")
     point.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                        help="override a dimensionless parameter (see below)")
-    point.add_argument("--transient", type=int, help="forcing periods discarded (default 500)")
-    point.add_argument("--sampled", type=int, help="forcing periods sampled (default 200)")
+    defaults = RunSettings()  # the one home of the defaults (the pipeline's config agrees)
+    point.add_argument("--transient", type=int, help="forcing periods discarded (default "
+                       f"{defaults.transient_periods})")
+    point.add_argument("--sampled", type=int, help="forcing periods sampled (default "
+                       f"{defaults.sampled_periods})")
     point.add_argument("--steps-per-period", type=int, help="integration steps per period "
-                       "(default 512)")
+                       f"(default {defaults.steps_per_period})")
     point.add_argument("--dense-per-period", type=int, help="dense samples per period "
-                       "(default 32)")
+                       f"(default {defaults.dense_per_period})")
     point.add_argument("--method", choices=("etdrk4", "rk4"), help="integrator (default "
-                       "etdrk4)")
+                       f"{defaults.method})")
     point.add_argument("--job", metavar="JSON",
                        help='the whole point as JSON: {"profile": ..., "overrides": {...}, '
                             '"settings": {...}} (what a sweep job passes; --set wins)')
@@ -197,8 +258,14 @@ def build_parser() -> argparse.ArgumentParser:
                             '"continuation": false, "points": [{"key": ..., "overrides": '
                             '{...}}, ...]}')
     batch.add_argument("-o", "--output", required=True, help="directory for <key>.npz files")
-    batch.add_argument("-q", "--quiet", action="store_true", help="no per-point summary")
+    batch.add_argument("-q", "--quiet", action="store_true", help="no per-point progress line on stderr")
     batch.set_defaults(func=cmd_batch)
+
+    check = sub.add_parser("check-config", help="validate pipeline config files (as the "
+                           "workflow reads them) without running anything")
+    check.add_argument("configfile", nargs="*", help="config files, later ones win "
+                       "(default: config/config.yaml)")
+    check.set_defaults(func=cmd_check)
 
     prof = sub.add_parser("profile", help="list, show or describe parameter profiles")
     prof.add_argument("action", choices=("list", "show", "fields"))
@@ -210,8 +277,29 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run a command; a bad input or an output that cannot be written ends in one line
+    ``cvbvs <command>: <what is wrong>`` and exit status 2, not a traceback."""
+    import os
+
+    from .model.profile import ProfileError
+    from .model.yamlfile import YamlFileError
+    from .pipeline.config import ConfigError
+    from .pipeline.dataset import OutputError
+    from .pipeline.jobs import JobError
+
     args = build_parser().parse_args(argv)
-    return args.func(args)
+    try:
+        return args.func(args)
+    except (ProfileError, JobError, ConfigError, YamlFileError, UsageError) as err:
+        print(f"cvbvs {args.command}: {err}", file=sys.stderr)
+        return 2
+    except OutputError as err:
+        print(f"cvbvs {args.command}: {err}", file=sys.stderr)
+        return 1
+    except BrokenPipeError:  # `cvbvs profile fields | head`: the reader has had enough
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # no second error when Python flushes stdout
+        return 0
 
 
 if __name__ == "__main__":

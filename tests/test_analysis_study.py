@@ -39,8 +39,8 @@ def duffing_study(with_lyapunov: bool):
     data = {
         "poincare_displacement": (("gamma", "period", "dof"), np.stack(pd)),
         "poincare_velocity": (("gamma", "period", "dof"), np.stack(pv)),
-        "displacement": (("gamma", "time", "dof"), np.stack(dd)),
-        "velocity": (("gamma", "time", "dof"), np.stack(dv)),
+        "displacement": (("gamma", "sample", "dof"), np.stack(dd)),
+        "velocity": (("gamma", "sample", "dof"), np.stack(dv)),
         "status": ("gamma", np.array([0] * (len(GAMMAS) - 1) + [1], dtype=np.int8)),
     }
     if with_lyapunov:
@@ -51,7 +51,7 @@ def duffing_study(with_lyapunov: bool):
     return xr.Dataset(data, coords={"gamma": ("gamma", GAMMAS, {"long_name": "forcing",
                                                                 "units": "1"}),
                                     "dof": ("dof", ["x"]), "period": np.arange(N),
-                                    "time": np.arange(S * P_DENSE)},
+                                    "sample": np.arange(S * P_DENSE)},
                       attrs={"parameter": "gamma", "omega": 1.2, "settings": json.dumps(
                           {"dense_per_period": S, "dense_periods": P_DENSE})})
 

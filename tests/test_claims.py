@@ -464,14 +464,14 @@ def test_trend_halves_jump_symmetry_types():
 
 def test_trend_convergence():
     n = np.arange(1, 9)
-    ds = xr.Dataset(coords={"n_modes": n, "dof": DOFS, "time": np.arange(50)},
+    ds = xr.Dataset(coords={"n_modes": n, "dof": DOFS, "sample": np.arange(50)},
                     attrs={"omega": 1.95})
     amp = np.array([0.5, 1.0, 1.01, 1.02, 1.02, 1.02, 1.02, 1.02])
     ds["displacement_max"] = (("n_modes", "dof"), np.outer(amp / 2, np.ones(len(DOFS))))
     ds["displacement_min"] = (("n_modes", "dof"), -np.outer(amp / 2, np.ones(len(DOFS))))
     wave = np.sin(np.linspace(0, 6, 50))
-    ds["yb_midspan"] = (("n_modes", "time"), np.outer(amp, wave))
-    ds["yb_exciter"] = (("n_modes", "time"), np.outer([0.1, 0.2, 0.5, 0.8, 1, 1, 1, 1], wave))
+    ds["yb_midspan"] = (("n_modes", "sample"), np.outer(amp, wave))
+    ds["yb_exciter"] = (("n_modes", "sample"), np.outer([0.1, 0.2, 0.5, 0.8, 1, 1, 1, 1], wave))
     small = _trend({"name": "convergence", "check": "n1_smaller", "dofs": ["y2", "yb_midspan"]})
     assert evaluate_trend(small, ds)["verdict"] == "agrees"
     close = _trend({"name": "convergence", "check": "n2_n3_close", "dofs": ["y2", "yb_midspan"]})
@@ -491,12 +491,12 @@ def _study_sets(rng):
                               "undecided"], size=x.size, p=[0.5, 0.1, 0.1, 0.1, 0.15, 0.05])
             out.append(make_ds(study, x, lab, omega=w, amp=rng.uniform(0.5, 2, x.size)))
     n = np.arange(1, 9)
-    conv = xr.Dataset(coords={"n_modes": n, "dof": DOFS, "time": np.arange(16)},
+    conv = xr.Dataset(coords={"n_modes": n, "dof": DOFS, "sample": np.arange(16)},
                       attrs={"omega": 1.95})
     conv["displacement_max"] = (("n_modes", "dof"), rng.uniform(1, 2, (8, 4)))
     conv["displacement_min"] = (("n_modes", "dof"), -rng.uniform(1, 2, (8, 4)))
     for v in ("yb_midspan", "yb_exciter"):
-        conv[v] = (("n_modes", "time"), rng.normal(size=(8, 16)))
+        conv[v] = (("n_modes", "sample"), rng.normal(size=(8, 16)))
     return out + [conv]
 
 

@@ -62,7 +62,7 @@ def test_datasets_values_coordinates_and_attributes(project):
         assert ds[name].attrs.get("long_name") and "units" in ds[name].attrs, name
     assert (ds.status.values == 0).all()
     assert ds.sizes["period"] == config["settings"]["sampled_periods"]
-    assert ds.sizes["time"] == config["settings"]["dense_periods"] * 16
+    assert ds.sizes["sample"] == config["settings"]["dense_periods"] * 16
     study = json.loads(ds.attrs["study"])
     assert study["fixed"] == config["studies"]["kbN"]["fixed"]
     assert yaml.safe_load(ds.attrs["profile"])["name"] == "literal"
@@ -89,6 +89,22 @@ def test_datasets_values_coordinates_and_attributes(project):
 @pytest.mark.pipeline
 def test_second_run_does_nothing(project):
     assert dry_run_counts(project) == {}
+
+
+@pytest.mark.pipeline
+@pytest.mark.parametrize("how", ["copied", "moved"])
+def test_a_copied_or_moved_project_reuses_its_results(project, tmp_path, how):
+    """No input or parameter of a rule holds a path that changes with the checkout: a
+    finished project copied (or moved) elsewhere -- to a cluster -- has nothing to do."""
+    import shutil
+
+    copy = tmp_path / "elsewhere" / "project"
+    shutil.copytree(project, copy, symlinks=True)  # copy2: the modification times stay
+    if how == "moved":  # and the original is gone
+        moved = tmp_path / "moved"
+        copy.rename(moved)
+        copy = moved
+    assert dry_run_counts(copy) == {}
 
 
 def downstream(project: Path, datasets: int, tables: int) -> dict[str, int]:

@@ -48,6 +48,30 @@ def project(tmp_path_factory):
 
 
 @pytest.mark.pipeline
+def test_every_netcdf_file_of_a_run_is_cf(project):
+    """Gathered, analysed, map and continuation datasets: compliance-checker cf:1.8 finds
+    no error and no warning (the point file: tests/test_cf.py)."""
+    from cf_check import cf_problems
+
+    results = project / "results"
+    files = {kind: sorted((results / kind).rglob("*.nc"))
+             for kind in ("datasets", "analysed", "maps")}
+    assert all(files.values()), files
+    assert any("cont-up" in str(p) for p in files["analysed"])  # a continuation dataset
+    problems = {str(p.relative_to(results)): cf_problems(p)
+                for kind in files.values() for p in kind}
+    assert not any(problems.values()), {k: v for k, v in problems.items() if v}
+
+
+@pytest.mark.pipeline
+def test_batch_logs_count_values(project):
+    """A batch job's log says how far it is, in values (progress that means something)."""
+    log = sorted((project / "logs" / "batches" / "map").rglob("*.log"))[0]
+    lines = [l for l in log.read_text().splitlines() if l.startswith("[")]
+    assert [l.split("]")[0] for l in lines] == ["[1/4", "[2/4", "[3/4", "[4/4"], lines
+
+
+@pytest.mark.pipeline
 def test_a_map_runs_one_batch_per_omega_and_stacks_its_rows(project):
     assert len(list((project / "results" / "batches" / "map").glob("omega*/b*"))) == 3
     with xr.open_dataset(project / "results" / "maps" / "map.nc") as m:

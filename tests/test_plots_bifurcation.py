@@ -30,7 +30,7 @@ def test_axes_labels_and_offsets_without_motion():
         x = np.repeat(ds["kbN"].values, want.shape[1])
         np.testing.assert_array_equal(got[:, 0], x)
         np.testing.assert_array_equal(got[:, 1], want.ravel())
-    assert ds["kbN"].attrs["long_name"] in flat(axes[-1].get_xlabel())
+    assert flat(axes[-1].get_xlabel()) == "$k_{bN}$ ($10^{10}$)"
     assert r"10^{10}" in axes[-1].get_xlabel()
 
 

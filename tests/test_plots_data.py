@@ -123,11 +123,11 @@ def synthetic_study(parameter: str = "kbN", values=None, n_modes: int = 2, ampli
     data = {
         "poincare_displacement": ((parameter, "period", "dof"), pq),
         "poincare_velocity": ((parameter, "period", "dof"), pv),
-        "displacement": ((parameter, "time", "dof"), q),
-        "velocity": ((parameter, "time", "dof"), v),
-        "yb_midspan": ((parameter, "time"), modal_sum(0.5)),
-        "yb_vehicle": ((parameter, "time"), modal_sum(b_pos)),
-        "yb_exciter": ((parameter, "time"), modal_sum(x0_pos)),
+        "displacement": ((parameter, "sample", "dof"), q),
+        "velocity": ((parameter, "sample", "dof"), v),
+        "yb_midspan": ((parameter, "sample"), modal_sum(0.5)),
+        "yb_vehicle": ((parameter, "sample"), modal_sum(b_pos)),
+        "yb_exciter": ((parameter, "sample"), modal_sum(x0_pos)),
         "q_static": ((parameter, "dof"), np.where(np.isnan(q[:, 0, :]), np.nan,
                                                    np.broadcast_to(off, (nv, nd)))),
         "status": (parameter, st),
@@ -141,9 +141,9 @@ def synthetic_study(parameter: str = "kbN", values=None, n_modes: int = 2, ampli
             parameter: (parameter, values),
             "dof": ("dof", dofs),
             "period": ("period", np.arange(N_POINCARE)),
-            "time": ("time", np.arange(tau_dense.size)),
+            "sample": ("sample", np.arange(tau_dense.size)),
             "poincare_time": ((parameter, "period"), np.broadcast_to(tau_p, (nv, N_POINCARE))),
-            "dense_time": ((parameter, "time"), np.broadcast_to(tau_dense, (nv, tau_dense.size))),
+            "dense_time": ((parameter, "sample"), np.broadcast_to(tau_dense, (nv, tau_dense.size))),
         },
     )
     for name in ds.variables:
@@ -153,7 +153,7 @@ def synthetic_study(parameter: str = "kbN", values=None, n_modes: int = 2, ampli
             ds[name].attrs.update(long_name=STUDY_VARIABLES[name][0],
                                   units=STUDY_VARIABLES[name][1])
     ds[parameter].attrs.update(long_name=PARAMETERS[parameter][0], units=PARAMETERS[parameter][1])
-    ds["dense_time"].attrs.update(long_name=VARIABLES["time"][0], units=VARIABLES["time"][1])
+    ds["dense_time"].attrs.update(long_name=VARIABLES["sample"][0], units=VARIABLES["sample"][1])
     ds["status"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
                               flag_meanings="ok unbounded")
     if motion is not None:
@@ -215,9 +215,9 @@ def period2_points(ds, index: int, dof: str) -> np.ndarray:
 def test_builder_layout_matches_the_pipeline():
     ds = synthetic_study()
     assert ds["poincare_displacement"].dims == ("kbN", "period", "dof")
-    assert ds["displacement"].dims == ("kbN", "time", "dof")
-    assert ds["dense_time"].dims == ("kbN", "time")
-    assert ds["yb_vehicle"].dims == ("kbN", "time")
+    assert ds["displacement"].dims == ("kbN", "sample", "dof")
+    assert ds["dense_time"].dims == ("kbN", "sample")
+    assert ds["yb_vehicle"].dims == ("kbN", "sample")
     assert json.loads(ds.attrs["settings"])["dense_per_period"] == SPP
     assert ds["kbN"].attrs["long_name"] == PARAMETERS["kbN"][0]
 

@@ -51,12 +51,11 @@ def test_eight_panels_show_the_value_records():
         np.testing.assert_array_equal(pts[:, 1],
                                       ds["poincare_velocity"].isel(kbN=i).sel(dof=dof))
         assert np.unique(np.round(pts[:, 0], 18)).size == 2  # period 2: two points
-        short_q = st.label(ds, "displacement", short=True, wrap=None)
-        short_v = st.label(ds, "velocity", short=True, wrap=None)
-        assert flat(a.get_ylabel()).startswith(f"{dof}: {short_q}")
-        assert flat(c.get_xlabel()).startswith(f"{dof}: {short_q}")
-        assert flat(c.get_ylabel()).startswith(f"{dof}: {short_v}")
-        assert a.get_xlabel() == "dimensionless time tau"
+        q_symbol, v_symbol = st.symbol("displacement", dof), st.symbol("velocity", dof)
+        assert flat(a.get_ylabel()).startswith(q_symbol)  # "$y_2$ ($10^{-6}$)"
+        assert flat(c.get_xlabel()).startswith(q_symbol)
+        assert flat(c.get_ylabel()).startswith(v_symbol)
+        assert a.get_xlabel() == r"$\tau$"
         # Poincare instants inside the waveform window are drawn on it
         samples = by_gid(a, "waveform_samples").get_xydata()
         assert np.allclose(np.interp(samples[:, 0], wave[:, 0], wave[:, 1]), samples[:, 1],

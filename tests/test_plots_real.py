@@ -30,7 +30,7 @@ def check(path: Path, out: Path):
                           formats=("png",), dpi=72, **options)
         assert fig.axes
         if kind == "bifurcation":
-            assert ds[p].attrs["long_name"] in flat(fig.axes[-1].get_xlabel())
+            assert flat(fig.axes[-1].get_xlabel()).startswith(st.SYMBOLS[p])
             offsets = fig.axes[0].collections[0].get_offsets()
             finite = ds["poincare_displacement"].sel(dof="y2").notnull().sum().item()
             assert len(offsets) == finite

@@ -77,7 +77,7 @@ def test_spectrum_map_axes_labels_and_peak():
             assert rows[k] <= 1.0 < rows[k + 1]  # the peak row holds frequency f
         assert ax.get_ylabel() == "frequency / f"
         assert ax.get_title(loc="left").endswith(dof)
-    assert ds["kbN"].attrs["long_name"] in flat(data[-1].get_xlabel())
+    assert flat(data[-1].get_xlabel()) == "$k_{bN}$ ($10^{10}$)"
 
 
 def test_spectrum_3d_lines_are_the_spectra():

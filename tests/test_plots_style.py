@@ -6,27 +6,25 @@ from test_plots_data import synthetic_study
 from cvbvs.plots import style as st
 
 
-def test_label_from_attributes_and_units():
+def test_label_is_a_symbol_with_its_scale_and_units():
     ds = synthetic_study()
     ds["displacement"].attrs["units"] = "m"
-    text = st.label(ds, "displacement", dof="y2", exponent=-6, wrap=None)
-    assert ds["displacement"].attrs["long_name"] in text
-    assert text.startswith("y2: ")
-    assert "m]" in text and r"10^{-6}" in text
-    # dimensionless ("1") and unscaled: no bracket
-    assert "[" not in st.label(ds, "kbN", wrap=None)
-    assert st.label(ds, "kbN", wrap=None) == ds["kbN"].attrs["long_name"]
+    assert st.label(ds, "displacement", dof="y2", exponent=-6) == "$y_2$ ($10^{-6}$ m)"
+    assert st.label(ds, "velocity", dof="yb1", exponent=-3) == r"$\dot{y}_{b1}$ ($10^{-3}$)"
+    assert st.label(ds, "kbN", exponent=10) == "$k_{bN}$ ($10^{10}$)"
+    assert st.label(ds, "kbN") == "$k_{bN}$"  # dimensionless and unscaled: nothing added
+    assert st.label(ds, "yb_vehicle") == r"$y_b(b,\tau)$"
+    assert st.label(ds, "dense_time") == st.label(ds, "poincare_time") == r"$\tau$"
+    for text in (st.label(ds, v, dof="y2", exponent=-6) for v in ("displacement", "velocity")):
+        assert "[" not in text and "×" not in text and "kb2" not in text
 
 
-def test_label_short_and_wrap():
+def test_label_without_a_symbol_short_and_wrap():
     ds = synthetic_study()
-    assert st.label(ds, "yb_vehicle", short=True, wrap=None) == \
-        "beam displacement under the vehicle y_b(b, tau) / L"  # the comma inside () stays
-    assert st.label(ds, "displacement", short=True, wrap=None) == "displacement / L"
-    assert st.label(ds, "kbN", short=True, wrap=None) == "nonlinear foundation stiffness kbN"
-    assert st.label(ds, "poincare_velocity", short=True, wrap=None) == "velocity / (L Omega)"
-    wrapped = st.label(ds, "velocity", dof="yb1", exponent=-6, short=True, wrap=12)
-    assert "(L Omega)" in wrapped  # never broken inside parentheses
+    ds["omega_tau"].attrs.update(long_name="forcing frequency, in tau units (Omega t)")
+    assert st.label(ds, "omega_tau", short=True, wrap=None) == "forcing frequency"
+    wrapped = st.label(ds, "omega_tau", wrap=12)
+    assert "(Omega t)" in wrapped  # never broken inside parentheses
     assert all(len(line) <= 24 for line in wrapped.splitlines())
     assert st.symbol_name(ds, "kbN") == "kbN"
 

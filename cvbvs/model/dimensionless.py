@@ -144,6 +144,9 @@ def coefficients(profile: Profile, **overrides: Any) -> Coefficients:
     n_modes = overrides.get("n_modes", ge["n_modes"])
     b = overrides.get("b", ge["b"])
     x0 = overrides.get("x0", ge["x0"])
+    clash = geometry_clash(op["dx_moves"], overrides)
+    if clash:
+        raise ProfileError(f"dx: {clash}")
     if "dx" in overrides:
         b, x0 = _positions_for_dx(overrides["dx"], b, x0, op["dx_moves"])
     _check_override_ranges(values, n_modes, b, x0)
@@ -171,6 +174,25 @@ def coefficients(profile: Profile, **overrides: Any) -> Coefficients:
         cubic_projection=op["cubic_projection"],
         omega_unit=op["omega_unit"],
     )
+
+
+#: option dx_moves -> the positions a dx sets (so they cannot also be given)
+DX_SETS = {"vehicle": ("b",), "exciter": ("x0",), "both": ("b", "x0")}
+
+
+def geometry_clash(dx_moves: str, given) -> str | None:
+    """Why the geometry keys ``given`` (a subset of b, x0, dx) over-determine the positions,
+    or None: dx sets b and/or x0 (option dx_moves), so a position it sets cannot be given
+    too -- one of the two would be silently ignored."""
+    if "dx" not in given:
+        return None
+    clash = [k for k in DX_SETS[dx_moves] if k in given]
+    if not clash:
+        return None
+    sets = {"vehicle": "b = x0 + dx", "exciter": "x0 = b - dx",
+            "both": "b = (1 + dx)/2 and x0 = (1 - dx)/2"}[dx_moves]
+    return (f"dx and {' and '.join(clash)} over-determine the geometry (with option "
+            f"dx_moves = {dx_moves}, dx sets {sets}): give one of them")
 
 
 def _positions_for_dx(dx: float, b: float, x0: float, moves: str) -> tuple[float, float]:

@@ -29,6 +29,8 @@ from typing import Any, Mapping
 
 import yaml
 
+from . import yamlfile
+
 
 class ProfileError(ValueError):
     """A profile field is missing, unknown, of the wrong type or out of range."""
@@ -300,9 +302,9 @@ def load_profile(name_or_path: str | Path | Mapping[str, Any]) -> Profile:
         text = path.read_text()
         source = f"profile {str(path)!r}"
     try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as err:
-        raise ProfileError(f"{source}: not valid YAML ({err})") from None
+        data = yamlfile.loads(text, source)
+    except yamlfile.YamlFileError as err:  # "profile 'x.yaml': line 3, column 1: ..."
+        raise ProfileError(str(err)) from None
     try:
         return Profile.from_dict(data, source="profile")
     except ProfileError as err:  # name the file too: "profile 'x.yaml': profile.beam.E: ..."

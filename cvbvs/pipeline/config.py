@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import functools
 from pathlib import Path
-from typing import Any, Iterator, MutableMapping
+from typing import Any, Iterator, Mapping, MutableMapping
 
 SCHEMA_FILE = Path(__file__).with_name("config.schema.yaml")
 
@@ -151,6 +151,87 @@ def schema_errors(config: Any) -> Iterator[str]:
         yield _message(error)
 
 
+def merge(base: MutableMapping[str, Any], update: Mapping[str, Any]) -> None:
+    """Update ``base`` with ``update`` recursively (Snakemake's rule for config files and
+    ``--config``: a nested mapping is merged, anything else replaced)."""
+    for key, value in update.items():
+        if isinstance(value, Mapping) and isinstance(base.get(key), MutableMapping):
+            merge(base[key], value)
+        else:
+            base[key] = value
+
+
+def load_config(files: list, overrides: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The pipeline config from YAML ``files`` (later ones win, merged as Snakemake merges
+    them) and ``--config`` ``overrides``; read strictly (:mod:`cvbvs.model.yamlfile`:
+    duplicate keys refused, line and column of a syntax error, ``1e10`` a number), then
+    numeric strings coerced where the schema wants a number (see :func:`coerce_numbers`).
+
+    Snakemake reads config files itself, without these checks, so the workflow reads them
+    again here: a duplicated study is an error, not a silently dropped one.
+    """
+    from ..model.yamlfile import YamlFileError, load
+
+    config: dict[str, Any] = {}
+    for path in files:
+        try:
+            data = load(path)
+        except YamlFileError as err:
+            raise ConfigError(str(err)) from None
+        if data is None:
+            continue
+        if not isinstance(data, Mapping):
+            raise ConfigError(f"{path}: expected a mapping of config keys, got "
+                              f"{type(data).__name__}")
+        merge(config, data)
+    merge(config, dict(overrides or {}))
+    return coerce_numbers(config)
+
+
+def _number(text: str):
+    from ..model.yamlfile import loads, YamlFileError
+
+    try:
+        value = loads(text)
+    except YamlFileError:
+        return None
+    return value if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+
+
+def coerce_numbers(instance: Any, sub: dict[str, Any] | None = None, where=()) -> Any:
+    """Numeric strings -> numbers wherever the schema wants a number and not a string.
+
+    Snakemake passes a nested ``--config 'settings={steps_per_period: 512}'`` as strings
+    ("512"); a string that is no number ("many") is left for the schema to refuse.
+    """
+    sub = _resolve(schema() if sub is None else sub)
+    branches = [_resolve(b) for b in sub.get("oneOf", sub.get("anyOf", []))] or [sub]
+    if isinstance(instance, str):
+        kinds = set()
+        for b in branches:
+            kinds |= set([b["type"]] if isinstance(b.get("type"), str) else b.get("type", []))
+        if kinds & {"number", "integer"} and "string" not in kinds:
+            value = _number(instance.strip())
+            if value is not None and ("number" in kinds or isinstance(value, int)):
+                return value
+        return instance
+    if isinstance(instance, MutableMapping):
+        for key in list(instance):
+            for b in branches:
+                prop = b.get("properties", {}).get(key)
+                if prop is None and isinstance(b.get("additionalProperties"), dict):
+                    prop = b["additionalProperties"]
+                if prop is not None:
+                    instance[key] = coerce_numbers(instance[key], prop, (*where, key))
+                    break
+    elif isinstance(instance, list):
+        for b in branches:
+            if "items" in b:
+                instance[:] = [coerce_numbers(v, b["items"]) for v in instance]
+                break
+    return instance
+
+
 def check_config(config: MutableMapping[str, Any]) -> dict:
     """Validate ``config`` (in place: the schema's defaults are filled in) and return its
     studies (name -> :class:`~cvbvs.pipeline.studies.Study`); raises :class:`ConfigError`
@@ -158,6 +239,13 @@ def check_config(config: MutableMapping[str, Any]) -> dict:
     from ..model.profile import ProfileError
     from .studies import load_studies
 
+    from .paths import study_name_problem
+
+    studies = config.get("studies") if isinstance(config, Mapping) else None
+    for name in studies if isinstance(studies, Mapping) else ():
+        problem = study_name_problem(name)
+        if problem:
+            raise ConfigError(f"studies.{name!r}: {problem}")
     first = next(schema_errors(config), None)
     if first is not None:
         raise ConfigError(first)

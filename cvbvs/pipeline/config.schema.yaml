@@ -88,7 +88,8 @@ $defs:
           b: {type: number, minimum: 0, maximum: 1}
           x0: {type: number, minimum: 0, maximum: 1}
           dx: {type: number, minimum: -1, maximum: 1}
-          n_modes: {type: integer, minimum: 1}
+          n_modes: {type: integer, minimum: 1, maximum: 32,
+                    description: "at most cvbvs.pipeline.studies.MAX_MODES"}
       grid: {$ref: "#/$defs/grid"}
       map: {type: boolean, default: false, description: draw a regime map over omegas x values}
       omegas:

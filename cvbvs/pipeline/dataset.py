@@ -5,14 +5,18 @@ A point dataset (``cvbvs point``) holds, for one parameter point:
 * coordinate ``dof``: the generalised coordinates y1, y2, yb1 .. ybn;
 * ``poincare_displacement`` / ``poincare_velocity`` (period, dof): one stroboscopic sample per
   forcing period;
-* ``displacement`` / ``velocity`` (time, dof): the dense steady-state record;
-* ``yb_midspan``, ``yb_vehicle``, ``yb_exciter`` (time): the beam's physical displacement
+* ``displacement`` / ``velocity`` (tau, dof): the dense steady-state record, along the
+  dimensionless time ``tau`` (a study dataset has an index ``sample`` there instead, and
+  each value's times in ``dense_time``);
+* ``yb_midspan``, ``yb_vehicle``, ``yb_exciter`` (tau): the beam's physical displacement
   y_b(x, tau) at x = 1/2, b and x0 (for n >= 3 these differ from any modal coordinate);
 * attributes: status, the profile (YAML), run settings and coefficients (JSON), the package
   versions and the git commit.
 
 Writers use :func:`write_netcdf`, which writes to a temporary file and renames it, so an
-interrupted run never leaves a truncated file under the final name.
+interrupted run never leaves a truncated file under the final name, and encodes every file
+the way the CF conventions 1.8 want (:func:`cf_encode`; tests/test_cf.py runs the IOOS
+compliance-checker on every kind of file).
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from .output import OutputError, atomic_write  # noqa: F401  (OutputError: re-exported)
 from .paths import format_number, regenerate_command  # noqa: F401  (format_number: re-exported)
 
 DISPLACEMENT_UNITS = "1"  # every length is divided by the beam length L (Eq. 5)
@@ -40,7 +45,8 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "yb_vehicle": ("beam displacement under the vehicle y_b(b, tau) / L", "1"),
     "yb_exciter": ("beam displacement under the exciter y_b(x0, tau) / L", "1"),
     "poincare_time": ("dimensionless time tau = Omega t of each Poincare sample", "1"),
-    "time": ("dimensionless time tau = Omega t", "1"),
+    "tau": ("dimensionless time tau = Omega t", "1"),
+    "sample": ("index of the dense sample", "1"),
     "period": ("index of the sampled forcing period", "1"),
     "dof": ("generalised coordinate: y1 unsprung, y2 sprung, ybr r-th beam mode", "1"),
     "q_static": ("static equilibrium displacement / L", "1"),
@@ -99,18 +105,18 @@ def point_dataset(result) -> "xarray.Dataset":
         {
             "poincare_displacement": (("period", "dof"), result.poincare[:, :m]),
             "poincare_velocity": (("period", "dof"), result.poincare[:, m:]),
-            "displacement": (("time", "dof"), q_dense),
-            "velocity": (("time", "dof"), result.dense[:, m:]),
-            "yb_midspan": ("time", result.system.beam_displacement(q_dense[:, 2:], 0.5)),
-            "yb_vehicle": ("time", result.system.beam_displacement(q_dense[:, 2:], c.b)),
-            "yb_exciter": ("time", result.system.beam_displacement(q_dense[:, 2:], c.x0)),
+            "displacement": (("tau", "dof"), q_dense),
+            "velocity": (("tau", "dof"), result.dense[:, m:]),
+            "yb_midspan": ("tau", result.system.beam_displacement(q_dense[:, 2:], 0.5)),
+            "yb_vehicle": ("tau", result.system.beam_displacement(q_dense[:, 2:], c.b)),
+            "yb_exciter": ("tau", result.system.beam_displacement(q_dense[:, 2:], c.x0)),
             "q_static": ("dof", static_equilibrium(result.system)),
         },
         coords={
             "dof": ("dof", dofs),
             "period": ("period", np.arange(result.poincare.shape[0])),
             "poincare_time": ("period", result.poincare_time),
-            "time": ("time", result.dense_time),
+            "tau": ("tau", result.dense_time),
         },
     )
     for name in ds.variables:
@@ -138,18 +144,44 @@ def point_attributes(result) -> dict[str, Any]:
     }
 
 
-def write_netcdf(ds, path: str | os.PathLike) -> Path:
-    """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        ds.to_netcdf(tmp, engine="netcdf4")
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
+def cf_encode(ds, step: str = "written") -> "xarray.Dataset":
+    """``ds`` encoded as CF 1.8 wants, values unchanged (a shallow copy):
+
+    * no ``_FillValue`` on a coordinate variable (CF 2.5.1: a coordinate has no missing
+      values);
+    * 64-bit integers stored as 32-bit (CF 2.2 before 1.9 has no int64; every integer here
+      -- an index, n_modes, a count -- is far below 2^31, checked);
+    * strings (the ``dof`` names) as fixed-width character arrays with a length dimension
+      (CF 2.2: variable-length strings crash compliance-checker and cfchecker), read back as
+      strings through their ``_Encoding``;
+    * a ``history`` line saying what wrote it (CF 2.6.2), appended to any earlier one.
+    """
+    import numpy as np
+
+    ds = ds.copy()
+    for name, var in ds.variables.items():
+        var.encoding = dict(var.encoding)
+        if name in ds.dims:
+            var.encoding["_FillValue"] = None
+        if var.dtype == np.int64:
+            if var.size and np.abs(var.values).max() >= 2**31:
+                raise ValueError(f"{name}: integers beyond int32 cannot be stored CF 1.8")
+            var.encoding["dtype"] = "int32"
+        if var.dtype.kind in "OU":
+            var.encoding.update(dtype="S1", _Encoding="utf-8")
+            var.encoding.pop("_FillValue", None)
+    version = json.loads(provenance()["versions"]).get("cvbvs", "absent")
+    line = f"{step} by cvbvs {version} (git commit {git_commit()})"
+    previous = ds.attrs.get("history", "")
+    ds.attrs["history"] = f"{previous}\n{line}" if previous else line
+    return ds
+
+
+def write_netcdf(ds, path: str | os.PathLike, step: str = "written") -> Path:
+    """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename),
+    CF-encoded (:func:`cf_encode`; ``step`` says what this writing is, for ``history``)."""
+    encoded = cf_encode(ds, step)
+    return atomic_write(path, lambda tmp: encoded.to_netcdf(tmp, engine="netcdf4"))
 
 
 class DatasetFileError(ValueError):

@@ -15,7 +15,8 @@ def read_study_points(paths: list, study: dict[str, Any]) -> list:
     """Every per-value file of a study, checked; one :class:`~cvbvs.pipeline.pointfile.PointFileError`
     names every file that is truncated, corrupt or does not fit the study's settings, with
     the command that regenerates them."""
-    from .pointfile import PointFileError, check_point_shapes, read_point_npz
+    from .pointfile import (PointFileError, check_point_identity, check_point_shapes,
+                            read_point_npz)
 
     records, problems = [], {}
     for path in paths:
@@ -26,6 +27,8 @@ def read_study_points(paths: list, study: dict[str, Any]) -> list:
             continue
         why = check_point_shapes(arrays, meta, study["settings"]) if "settings" in study \
             else None
+        if why is None and {"parameter", "omegas"} <= set(study):
+            why = check_point_identity(path, meta, study)
         if why:
             problems[str(path)] = why
             continue
@@ -86,11 +89,11 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
             {
                 "poincare_displacement": ((parameter, "period", "dof"), stack("poincare", "q")),
                 "poincare_velocity": ((parameter, "period", "dof"), stack("poincare", "v")),
-                "displacement": ((parameter, "time", "dof"), q_dense),
-                "velocity": ((parameter, "time", "dof"), stack("dense", "v")),
-                "yb_midspan": ((parameter, "time"), _modal_sum(q_dense, phi["midspan"], n_modes)),
-                "yb_vehicle": ((parameter, "time"), _modal_sum(q_dense, phi["vehicle"], n_modes)),
-                "yb_exciter": ((parameter, "time"), _modal_sum(q_dense, phi["exciter"], n_modes)),
+                "displacement": ((parameter, "sample", "dof"), q_dense),
+                "velocity": ((parameter, "sample", "dof"), stack("dense", "v")),
+                "yb_midspan": ((parameter, "sample"), _modal_sum(q_dense, phi["midspan"], n_modes)),
+                "yb_vehicle": ((parameter, "sample"), _modal_sum(q_dense, phi["vehicle"], n_modes)),
+                "yb_exciter": ((parameter, "sample"), _modal_sum(q_dense, phi["exciter"], n_modes)),
                 "q_static": ((parameter, "dof"), np.stack([
                     np.pad(a["q_static"], (0, m_max - a["q_static"].size),
                            constant_values=np.nan) for a, _ in records])),
@@ -112,10 +115,10 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
                 parameter: (parameter, x),
                 "dof": ("dof", dof_names(n_max)),
                 "period": ("period", np.arange(records[0][0]["poincare"].shape[0])),
-                "time": ("time", np.arange(q_dense.shape[1])),
+                "sample": ("sample", np.arange(q_dense.shape[1])),
                 "poincare_time": ((parameter, "period"),
                                   np.stack([a["poincare_time"] for a, _ in records])),
-                "dense_time": ((parameter, "time"),
+                "dense_time": ((parameter, "sample"),
                                np.stack([a["dense_time"] for a, _ in records])),
             },
         )
@@ -127,8 +130,7 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
             ds[name].attrs.update(long_name=long_name, units=units)
     long_name, units = PARAMETERS[parameter]
     ds[parameter].attrs.update(long_name=long_name, units=units)
-    ds["time"].attrs.update(long_name="index of the dense sample", units="1")
-    ds["dense_time"].attrs.update(_attrs("time"))
+    ds["dense_time"].attrs.update(_attrs("tau"))
     ds["status"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
                               flag_meanings="ok unbounded")
     first = records[0][1]

@@ -15,6 +15,27 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Iterator
 
 
+class JobError(ValueError):
+    """A job's JSON (``--job``) is malformed; the message says where and what was expected."""
+
+
+def _parse(text: str, required: tuple[str, ...]) -> dict:
+    try:
+        job = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise JobError(f"--job: not valid JSON (line {err.lineno}, column {err.colno}: "
+                       f"{err.msg})") from None
+    if not isinstance(job, dict):
+        raise JobError(f"--job: expected a JSON object, got {type(job).__name__}")
+    for key in required:
+        if key not in job:
+            raise JobError(f"--job.{key}: missing")
+    for key in ("overrides", "settings", "options"):
+        if not isinstance(job.get(key) or {}, dict):
+            raise JobError(f"--job.{key}: expected a JSON object, got {job[key]!r}")
+    return job
+
+
 @dataclass(frozen=True)
 class PointJob:
     profile: str  #: built-in profile name or YAML path
@@ -30,7 +51,7 @@ class PointJob:
 
     @classmethod
     def from_json(cls, text: str) -> "PointJob":
-        job = json.loads(text)
+        job = _parse(text, ("profile",))
         return cls(profile=job["profile"], overrides=dict(job.get("overrides") or {}),
                    settings=dict(job.get("settings") or {}),
                    options=dict(job.get("options") or {}))
@@ -42,9 +63,9 @@ class PointJob:
 
     def run(self, progress: Callable[[float], None] | None = None):
         """Simulate the point; returns its :class:`~cvbvs.solve.simulate.Result`."""
-        from ..solve.simulate import RunSettings, simulate
+        from ..solve.simulate import run_settings, simulate
 
-        return simulate(_profile(self.profile, self.options), RunSettings(**self.settings),
+        return simulate(_profile(self.profile, self.options), run_settings(self.settings),
                         progress=progress, **self.overrides)
 
 
@@ -74,9 +95,17 @@ class BatchJob:
 
     @classmethod
     def from_json(cls, text: str) -> "BatchJob":
-        job = json.loads(text)
+        job = _parse(text, ("profile", "points"))
+        points = job["points"]
+        if not isinstance(points, list) or not points:
+            raise JobError(f"--job.points: expected a non-empty list, got {points!r}")
+        for i, p in enumerate(points):
+            if not isinstance(p, dict) or not isinstance(p.get("key"), str) \
+                    or not isinstance(p.get("overrides"), dict):
+                raise JobError(f"--job.points[{i}]: expected {{\"key\": <name>, "
+                               f"\"overrides\": {{...}}}}, got {p!r}")
         return cls(profile=job["profile"], settings=dict(job.get("settings") or {}),
-                   points=tuple((p["key"], p["overrides"]) for p in job["points"]),
+                   points=tuple((p["key"], p["overrides"]) for p in points),
                    continuation=bool(job.get("continuation", False)),
                    options=dict(job.get("options") or {}))
 
@@ -86,11 +115,11 @@ class BatchJob:
 
     def run(self) -> Iterator[tuple[str, PointJob, Any]]:
         """(key, the point's own job, its Result) for each point, in run order."""
-        from ..solve.simulate import RunSettings
+        from ..solve.simulate import run_settings
         from ..solve.sweep import sweep
 
         results = sweep(_profile(self.profile, self.options), [ov for _, ov in self.points],
-                        RunSettings(**self.settings), continuation=self.continuation)
+                        run_settings(self.settings), continuation=self.continuation)
         for (key, overrides), result in zip(self.points, results):
             yield key, self.point_job(overrides), result
 

@@ -28,6 +28,27 @@ BOOK_HTML = f"{BOOK_BUILD}/html/index.html"
 BOOK_PARAMETERS = f"{BOOK_DIR}/parameters.json"
 
 
+#: What a study may be called: it is a folder name under every results stage, and a wildcard
+#: of the rules.  A letter or digit first (no ".." or ".hidden", no "-option"), then letters,
+#: digits, "_", "-", "+" or "." (no "/", no spaces, nothing the shell would read).
+STUDY_NAME = r"[A-Za-z0-9][A-Za-z0-9_.+-]*"
+#: the longest study name (a file name of its own, with "-down" and "omega<key>" added)
+STUDY_NAME_MAX = 100
+
+
+def study_name_problem(name) -> str | None:
+    """Why ``name`` cannot be a study's name (None if it can)."""
+    import re
+
+    if not isinstance(name, str) or not re.fullmatch(STUDY_NAME, name) \
+            or len(name) > STUDY_NAME_MAX:
+        return (f"not a valid study name (a letter or digit, then letters, digits, "
+                f"'_', '-', '+' or '.'; at most {STUDY_NAME_MAX} characters)")
+    if ".." in name:
+        return "not a valid study name ('..' is not allowed in a folder name)"
+    return None
+
+
 def format_number(value: float | int) -> str:
     """A number as the pipeline's file names write it: short, exact to 10 digits, file-safe."""
     if isinstance(value, (int, np.integer)) and not isinstance(value, bool):

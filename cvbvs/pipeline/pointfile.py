@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from .output import atomic_write
 from .paths import regenerate_command
 
 POINT_ARRAYS = ("poincare", "dense", "poincare_time", "dense_time", "q_static", "log_growth")
@@ -21,8 +22,6 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
     (:meth:`cvbvs.pipeline.jobs.PointJob.to_json`); it is stored as the metadata's "spec"."""
     from ..model.system import static_equilibrium
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     meta = {
         "status": result.status,
         "stopped_at_period": result.stopped_at_period,
@@ -35,18 +34,16 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
         "spec": job,  # the key of the file format, kept: the point's job
         "continued_from": result.continued_from,
     }
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
+    arrays = dict(poincare=result.poincare, dense=result.dense,
+                  poincare_time=result.poincare_time, dense_time=result.dense_time,
+                  q_static=static_equilibrium(result.system), log_growth=result.log_growth,
+                  meta=np.array(json.dumps(meta)))
+
+    def write(tmp: Path) -> None:
         with open(tmp, "wb") as fh:
-            np.savez(fh, poincare=result.poincare, dense=result.dense,
-                     poincare_time=result.poincare_time, dense_time=result.dense_time,
-                     q_static=static_equilibrium(result.system), log_growth=result.log_growth,
-                     meta=np.array(json.dumps(meta)))
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
+            np.savez(fh, **arrays)
+
+    return atomic_write(path, write)
 
 
 #: Keys every per-value file's metadata carries (see :func:`write_point_npz`).
@@ -115,4 +112,35 @@ def check_point_shapes(arrays: dict[str, np.ndarray], meta: dict[str, Any],
                     f"{shape}")
     if meta["status"] not in ("ok", "unbounded"):
         return f"status {meta['status']!r} is neither 'ok' nor 'unbounded'"
+    return None
+
+
+def check_point_identity(path: str | os.PathLike, meta: dict[str, Any],
+                         study: dict[str, Any]) -> str | None:
+    """Why the file at ``path`` is not the point its name and study say it is (None if it
+    is): its stored overrides must be the study's fixed values, its omega and the value its
+    name gives, and the job stored in it must have the study's profile, options and
+    settings.  A file copied over another value's name is caught here, not gathered as a
+    repeated coordinate."""
+    from .paths import format_number
+
+    parameter = study["parameter"]
+    stem = Path(path).stem
+    expected = {**study.get("fixed", {}), "omega": study["omegas"][0]}
+    stored = meta.get("overrides") or {}
+    if format_number(stored.get(parameter, float("nan"))) != stem:
+        return (f"holds {parameter}={stored.get(parameter)!r}, but its name says "
+                f"{parameter}={stem}")
+    expected[parameter] = stored[parameter]
+    if set(stored) != set(expected) or any(
+            format_number(stored[k]) != format_number(v) for k, v in expected.items()):
+        return f"holds the point {stored}, the study gives {expected}"
+    try:
+        job = json.loads(meta.get("spec") or "{}")
+    except ValueError:
+        return "its stored job is not JSON"
+    for key, default in (("profile", None), ("options", {}), ("settings", None)):
+        if key in study and job and job.get(key, default) != study[key]:
+            return (f"was run with {key} {job.get(key, default)!r}, the study gives "
+                    f"{study[key]!r}")
     return None

@@ -42,7 +42,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Mapping
 
 from .paths import format_number
-from ..model.dimensionless import OVERRIDABLE, coefficients
+from ..model.dimensionless import OVERRIDABLE, coefficients, geometry_clash
 from ..model.system import assemble
 from ..model.profile import ProfileError, load_profile
 from .config import ConfigError
@@ -55,6 +55,13 @@ STUDY_KEYS = {"profile", "parameter", "grid", "omegas", "fixed", "options", "set
 CONTINUATION = ("up", "down", "both")
 #: significant digits of the values of a {from, to, num} grid (their file names must be stable)
 GRID_DIGITS = 7
+#: Limits that keep the config's validation and Snakemake's DAG from hanging without a word:
+#: points (values x omegas) of one study -- Snakemake builds a job per value, ~1 ms each,
+#: so 10^6 values take tens of minutes before the first job (the largest map here: 10^4) --
+#: and Galerkin modes (the paper's convergence study stops at n = 8; each extra mode makes
+#: every point's system larger and its step shorter).
+MAX_POINTS = 100_000
+MAX_MODES = 32
 
 
 @dataclass(frozen=True)
@@ -164,6 +171,18 @@ def _spaced_values(path: str, grid: Mapping[str, Any]) -> tuple:
     return tuple(float(f"{v:.{GRID_DIGITS}g}") for v in raw)
 
 
+def _grid_size(grid: Mapping[str, Any]) -> int | None:
+    """How many values a grid makes, known before making them (None: not a valid grid)."""
+    try:
+        if "values" in grid:
+            return len(grid["values"])
+        if "num" in grid:
+            return int(grid["num"])
+        return int(grid["last"]) - int(grid["first"]) + 1
+    except (TypeError, ValueError, KeyError):
+        return None
+
+
 def _grid_values(path: str, grid: Any, parameter: str) -> tuple:
     if not isinstance(grid, Mapping):
         raise ConfigError(f"{path}: expected a mapping with 'values' or 'step/first/last'")
@@ -203,6 +222,9 @@ def _grid_values(path: str, grid: Any, parameter: str) -> tuple:
         bad = [v for v in out if not isinstance(v, int)]
         if bad:
             raise ConfigError(f"{path}: n_modes values must be integers, got {bad[0]!r}")
+        if max(out) > MAX_MODES:
+            raise ConfigError(f"{path}: n_modes up to {MAX_MODES} (the limit of "
+                              f"cvbvs.pipeline.studies.MAX_MODES), got {max(out)}")
     keys = [format_number(v) for v in out]
     if len(set(keys)) != len(keys):
         raise ConfigError(f"{path}: values repeat")
@@ -238,6 +260,14 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
             profile = profile.replace(options=options)
         except ProfileError as err:  # "profile.options.x: ..." -> "studies.s.options.x: ..."
             raise ConfigError(f"{here}.{str(err).removeprefix('profile.')}") from None
+    n_values = _grid_size(spec["grid"]) if isinstance(spec["grid"], Mapping) else None
+    n_omegas = (len(spec["omegas"]) if isinstance(spec["omegas"], list)
+                else _grid_size(spec["omegas"]) if isinstance(spec["omegas"], Mapping) else 1)
+    if n_values and n_omegas and n_values * n_omegas > MAX_POINTS:
+        raise ConfigError(f"{here}.grid: {n_values} values x {n_omegas} omegas = "
+                          f"{n_values * n_omegas} points, more than the {MAX_POINTS} one study "
+                          f"may have (Snakemake would spend minutes per 10^5 jobs before "
+                          f"starting): split the study, or coarsen its grids")
     values = _grid_values(f"{here}.grid", spec["grid"], parameter)
     omegas = spec["omegas"]
     if isinstance(omegas, Mapping):  # a grid of omegas: a map's rows
@@ -255,6 +285,12 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
         if key not in OVERRIDABLE or key in ("omega", parameter):
             raise ConfigError(f"{here}.fixed.{key}: not a fixed parameter of this study "
                                f"(allowed: {[p for p in OVERRIDABLE if p not in ('omega', parameter)]})")
+    geometry = {k: "grid" if k == parameter else f"fixed.{k}"
+                for k in ("b", "x0", "dx") if k == parameter or k in fixed}
+    clash = geometry_clash(profile.options["dx_moves"], geometry)
+    if clash:
+        fields = " and ".join(f"{here}.{f}" for f in geometry.values())
+        raise ConfigError(f"{fields}: {clash}")
     settings = {**global_settings, **(spec.get("settings") or {})}
     for key in settings:
         if key not in SETTING_NAMES:

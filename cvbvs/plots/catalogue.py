@@ -13,7 +13,37 @@ from typing import Any
 from ..pipeline import paths
 
 
+#: What a figure of each kind shows and what to look for in it: the second half of every
+#: caption (the first says which figure of the paper it is and of what).
+READING = {
+    "convergence": "Time responses for n = 1, 2, 3 modes overlaid as the paper draws them, "
+                   "and each response's difference from the one with the most modes against "
+                   "n (log scale): it falls as n grows when the Galerkin expansion converges.",
+    "bifurcation": "One dot per forcing period after the transient (a Poincare section) "
+                   "against the swept parameter: one dot per value is period-1 motion, k "
+                   "dots period-k, a band or cloud quasi-periodic or chaotic motion; the "
+                   "colours are the classified motion type, crosses unbounded values.",
+    "bifurcation_omegas": "The same Poincare sections at each excitation frequency, one "
+                          "panel per omega: compare where the motion stops being period-1.",
+    "spectrum_3d": "The amplitude spectrum of the steady state at each value, frequency in "
+                   "units of the forcing frequency f: lines at f alone are period-1, extra "
+                   "lines at f/k period-k, a continuous floor chaos.",
+    "spectrum_3d_omegas": "The same spectra at the other excitation frequencies.",
+    "spectrum_map": "The spectra as a heat map (value x frequency / f, colour the amplitude "
+                    "on a log scale): sub-harmonic rows (f/2, f/3) and broad bands show "
+                    "where the motion leaves period-1.",
+    "spectrum_map_omegas": "The same heat maps at the other excitation frequencies.",
+    "four_panel": "Waveform, spectrum, phase portrait and Poincare section of one value: a "
+                  "closed curve and one Poincare point is period-1, k points period-k, a "
+                  "closed ring quasi-periodic motion, a scattered set chaos.",
+    "envelope": "The envelope max |y_b(x, tau)| and the extremes of the beam's displacement "
+                "along its length for representative values, with the position of the "
+                "maximum against the parameter: the abstract claims it is not at midspan.",
+}
+
+
 def _paper(kind, inputs, caption, **options):
+    caption = f"{caption}. {READING[kind]}" if kind in READING else caption
     return {"kind": kind, "inputs": list(inputs), "options": options, "caption": caption}
 
 

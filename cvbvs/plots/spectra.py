@@ -36,7 +36,7 @@ def dense_per_period(ds) -> int:
     if spp:
         return int(spp)
     p = st.parameter_name(ds)
-    t = ds["dense_time"].transpose(p, "time").values[0]
+    t = ds["dense_time"].transpose(p, "sample").values[0]
     omega = float(ds["omega_tau"].values[0]) if "omega_tau" in ds else st.omega_of(ds)
     return int(round(2 * np.pi / omega / (t[1] - t[0])))
 

@@ -160,7 +160,7 @@ def parameter_name(ds) -> str:
     if name and name in ds.dims:
         return name
     for dim in ds["poincare_displacement"].dims:
-        if dim not in ("period", "dof", "time"):
+        if dim not in ("period", "dof", "sample", "tau"):
             return dim
     raise ValueError("dataset has no parameter dimension")
 
@@ -217,18 +217,40 @@ def exponent_for(values: Iterable[float] | np.ndarray) -> int:
 
 
 def scale_note(exponent: int, units: str = "1") -> str:
-    """' [x10^-6]', ' [x10^-6 m]', ' [m]' or '' (dimensionless, unscaled)."""
+    """The journal way: ' ($10^{-6}$)', ' ($10^{-6}$ m)', ' (m)' or '' (dimensionless,
+    unscaled) -- the values are shown in units of the factor."""
     u = "" if units in ("1", "", None) else str(units)
-    s = rf"$\times10^{{{exponent}}}$" if exponent else ""
+    s = rf"$10^{{{exponent}}}$" if exponent else ""
     inner = " ".join(t for t in (s, u) if t)
-    return f" [{inner}]" if inner else ""
+    return f" ({inner})" if inner else ""
+
+
+#: variables drawn as the time-derivative of their coordinate, and the time-like ones
+_RATES = ("velocity", "poincare_velocity")
+_TIMES = ("tau", "dense_time", "poincare_time")
+
+
+def symbol(var: str, dof: str | None = None) -> str | None:
+    """The typeset symbol of a variable (of one generalised coordinate), or None:
+    ('displacement', 'y2') -> '$y_2$', ('velocity', 'yb1') -> '$\\dot{y}_{b1}$',
+    'kbN' -> '$k_{bN}$', 'dense_time' -> '$\\tau$'."""
+    if var in _TIMES:
+        return r"$\tau$"
+    if dof is None:
+        return SYMBOLS.get(var)
+    sub = dof[1:] if dof.startswith("y") else None
+    if not sub:
+        return None
+    head = r"\dot{y}" if var in _RATES else "y"
+    return f"${head}_{sub}$" if len(sub) == 1 else f"${head}_{{{sub}}}$"
 
 
 def label(ds, var: str, dof: str | None = None, exponent: int = 0, short: bool = False,
           wrap: int | None = 46) -> str:
     """Axis label of ``var`` (a data variable or coordinate of ``ds``) from its attributes.
 
-    ``long_name`` and ``units`` come from the dataset; ``dof`` prefixes the coordinate's name
+    A variable with a symbol (:func:`symbol`) is labelled by it: "$y_2$ ($10^{-6}$)".
+    Otherwise ``long_name`` and ``units`` come from the dataset; ``dof`` prefixes the coordinate's name
     (y2, yb1 ...); ``exponent`` adds the power-of-ten note of a scaled axis; ``short`` keeps
     the part of the long name before its first top-level comma, " sampled" or " =" (for
     small panels); ``wrap`` breaks lines longer than that many characters (never inside
@@ -236,6 +258,9 @@ def label(ds, var: str, dof: str | None = None, exponent: int = 0, short: bool =
     attrs = ds[var].attrs if var in ds.variables else {}
     long_name = str(attrs.get("long_name", var))
     units = str(attrs.get("units", "1"))
+    typeset = symbol(var, dof)
+    if typeset:  # a symbol and its scale and units, as a journal prints an axis
+        return typeset + scale_note(exponent, units)
     if short:
         long_name = short_name(long_name)
     head = f"{dof}: {long_name}" if dof else long_name

@@ -18,6 +18,7 @@ from ..model.dimensionless import OVERRIDABLE, Coefficients, coefficients
 from .integrate import METHODS, STATUS_OK, Stepper, integrate_steps, kernel_arguments
 from ..model.system import System, assemble, static_equilibrium
 from ..model.profile import Profile, ProfileError, load_profile
+from .stability import MIN_STEPS_PER_PERIOD, steps_problem
 
 #: Steps per forcing period of the default method.  Chosen by measurement
 #: (benchmarks/integrators.py): see the module docstring of cvbvs.solve.integrate.
@@ -28,10 +29,13 @@ DEFAULT_STEPS_PER_PERIOD = 512
 class RunSettings:
     """How one point is integrated.  Every field is recorded in the output's provenance."""
 
-    transient_periods: int = 500  #: forcing periods discarded before sampling
+    #: forcing periods discarded before sampling.  The literal profile's slowest mode decays
+    #: by e^-1.5 (omega = 3.15) to e^-4.8 (omega = 1.07) per period, so after 200 a transient
+    #: is below 1e-100 of where it started (the pipeline's config uses the same defaults)
+    transient_periods: int = 200
     sampled_periods: int = 200  #: forcing periods sampled (Poincare: one sample each)
     steps_per_period: int = DEFAULT_STEPS_PER_PERIOD
-    dense_per_period: int = 32  #: dense record samples per period (divides steps_per_period)
+    dense_per_period: int = 16  #: dense record samples per period (divides steps_per_period)
     dense_periods: int | None = None  #: last periods kept densely (None: all sampled)
     method: str = "etdrk4"  #: "etdrk4" or "rk4"
     initial: str = "static"  #: "static" (equilibrium at rest), "zero", or "given"
@@ -50,6 +54,9 @@ class RunSettings:
             if isinstance(v, bool) or not isinstance(v, int) or v < (0 if name ==
                                                                     "transient_periods" else 1):
                 bad(name, "must be a positive integer")
+        if self.steps_per_period < MIN_STEPS_PER_PERIOD:
+            bad("steps_per_period", f"must be >= {MIN_STEPS_PER_PERIOD} (the forcing period "
+                                    f"must be resolved)")
         if self.steps_per_period % self.dense_per_period:
             bad("dense_per_period", f"must divide steps_per_period={self.steps_per_period}")
         if self.dense_periods is not None and not (
@@ -78,6 +85,15 @@ class RunSettings:
 
 
 SETTING_NAMES = tuple(f.name for f in fields(RunSettings))
+
+
+def run_settings(mapping: dict[str, Any]) -> RunSettings:
+    """RunSettings from a plain mapping (a job's JSON); an unknown key is named."""
+    for key in mapping:
+        if key not in SETTING_NAMES:
+            raise ProfileError(f"settings.{key}: unknown run setting (allowed: "
+                               f"{list(SETTING_NAMES)})")
+    return RunSettings(**mapping)
 
 
 @dataclass
@@ -177,12 +193,21 @@ def simulate(profile: Profile | str | dict, settings: RunSettings | None = None,
 def run(system: System, settings: RunSettings, *, profile: Profile | None = None,
         overrides: dict | None = None, z0: np.ndarray | None = None,
         progress: Callable[[float], None] | None = None) -> Result:
-    """Integrate an assembled system (``z0`` overrides the settings' initial state)."""
+    """Integrate an assembled system (``z0`` overrides the settings' initial state).
+
+    Refuses (:class:`ProfileError`) a step that is linearly unstable for the method at this
+    point: its blow-up would be recorded as the physical result ``unbounded``.  Every entry
+    point (``simulate``, ``cvbvs point`` and ``batch``, the pipeline's jobs) comes through
+    here; the pipeline also checks it at configuration time, before any job.
+    """
     spp = settings.steps_per_period
     T = system.period
     h = T / spp
     tau0 = settings.poincare_phase * T
     stepper = Stepper.build(system, h, settings.method)
+    problem = steps_problem(system, settings.method, spp, stepper)
+    if problem:
+        raise ProfileError(f"settings.steps_per_period: {problem}")
     z = _initial_state(system, settings) if z0 is None else np.array(z0, dtype=float)
 
     n_trans, n_samp = settings.transient_periods, settings.sampled_periods

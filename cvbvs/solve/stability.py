@@ -52,7 +52,8 @@ def _linear_parts(system: System) -> tuple[np.ndarray, np.ndarray]:
 
 
 def step_matrix(system: System, method: str, steps_per_period: int,
-                parts: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+                parts: tuple[np.ndarray, np.ndarray] | None = None,
+                stepper: Stepper | None = None) -> np.ndarray:
     """G: one step of ``method`` at h = T/steps_per_period on the linearised system."""
     A_t, J = _linear_parts(system) if parts is None else parts
     N = A_t.shape[0]
@@ -66,7 +67,9 @@ def step_matrix(system: System, method: str, steps_per_period: int,
             term = term @ X / k
             G = G + term
         return G
-    lin = Stepper.build(system, h, method).lin
+    if stepper is None:  # (a run passes the one it integrates with: built once)
+        stepper = Stepper.build(system, h, method)
+    lin = stepper.lin
     E, E2, Q, F1, F2, F3 = lin[3], lin[4], lin[5, :, :m], lin[6, :, :m], lin[7, :, :m], lin[8, :, :m]
     R = np.zeros((m, N))  # r(z) = -J q, linearised (the cubic dampers vanish at rest)
     R[:, :m] = -J
@@ -77,11 +80,12 @@ def step_matrix(system: System, method: str, steps_per_period: int,
 
 
 def check_step(system: System, method: str, steps_per_period: int,
-               parts: tuple[np.ndarray, np.ndarray] | None = None) -> StepCheck:
+               parts: tuple[np.ndarray, np.ndarray] | None = None,
+               stepper: Stepper | None = None) -> StepCheck:
     parts = _linear_parts(system) if parts is None else parts
     lam = np.linalg.eigvals(parts[0])
     radius = float(np.abs(np.linalg.eigvals(step_matrix(system, method, steps_per_period,
-                                                        parts))).max())
+                                                        parts, stepper))).max())
     unstable = bool(np.any(lam.real > 0))
     return StepCheck(stable=unstable or radius <= 1.0 + _RADIUS_TOL, spectral_radius=radius,
                      fastest=float(np.abs(lam).max()), physically_unstable=unstable)
@@ -106,13 +110,15 @@ def min_stable_steps(system: System, method: str, limit: int = 1 << 22) -> int:
     return hi
 
 
-def steps_problem(system: System, method: str, steps_per_period: int) -> str | None:
-    """None if ``steps_per_period`` is usable for ``method`` on ``system``, else why not."""
+def steps_problem(system: System, method: str, steps_per_period: int,
+                  stepper: Stepper | None = None) -> str | None:
+    """None if ``steps_per_period`` is usable for ``method`` on ``system``, else why not
+    (``stepper``: the one built for this step, if there is one)."""
     if steps_per_period < MIN_STEPS_PER_PERIOD:
         return (f"must be >= {MIN_STEPS_PER_PERIOD} (the forcing period must be resolved), "
                 f"got {steps_per_period}")
     parts = _linear_parts(system)
-    check = check_step(system, method, steps_per_period, parts)
+    check = check_step(system, method, steps_per_period, parts, stepper)
     if check.stable:
         return None
     need = min_stable_steps(system, method)

@@ -7,3 +7,7 @@ scheduler: greedy
 # them instead of refusing to start.  Their outputs are written atomically (temporary file,
 # then rename), so no partial file ever sits under a final name; see README "Running".
 rerun-incomplete: true
+# No block per job (the rule, its wildcards and its 1-27 kB parameters): with ~3 000 jobs
+# the dry run printed 31 785 lines.  What is left is the job count per rule and the
+# "N of M steps done" progress; a batch job's log counts its values ([k/n] key: status).
+quiet: [rules]

@@ -1,10 +1,162 @@
-# The software of every rule (for `snakemake --use-conda`): the project's pinned environment.
-# Without --use-conda the rules run in the environment snakemake runs in (make env).
+# The software of every rule, for `snakemake --use-conda`: Python and the pinned requirements.
+# No path in here: Snakemake copies this file to .snakemake/conda/ before it creates the
+# environment, so a relative path (-r ../../requirements.txt, -e ../..) would resolve against
+# the working directory and break under --directory.  Jobs import the workflow's own cvbvs
+# through PYTHONPATH (workflow/rules/common.smk), so the package is not installed here.
+# The pip list is requirements.txt's, line for line: tests/test_newcomer.py checks it (and
+# prints the list to paste after a change of requirements.txt).
 channels:
   - conda-forge
 dependencies:
   - python=3.11
   - pip
   - pip:
-      - -r ../../requirements.txt
-      - -e ../..
+      - accessible-pygments==0.0.5
+      - alabaster==0.7.16
+      - annotated-types==0.8.0
+      - argparse-dataclass==2.0.0
+      - asttokens==3.0.2
+      - attrs==26.1.0
+      - babel==2.19.0
+      - beautifulsoup4==4.15.0
+      - certifi==2026.10.19.post1
+      - cf-units==3.3.1
+      - cftime==1.6.6.1
+      - charset-normalizer==3.5.3
+      - click==8.5.1
+      - comm==0.2.3
+      - compliance-checker==6.1.0
+      - conda-inject==1.3.2
+      - ConfigArgParse==1.10.2
+      - connection_pool==0.0.3
+      - contourpy==1.3.3
+      - cycler==0.12.1
+      - debugpy==1.8.22
+      - django-static-mathjax==3.2.2.1
+      - docutils==0.21.2
+      - dpath==2.2.0
+      - executing==2.3.0
+      - fastjsonschema==2.22.3
+      - fonttools==4.69.1
+      - gitdb==4.0.12
+      - GitPython==3.2.1
+      - greenlet==3.5.6
+      - humanfriendly==10.1
+      - idna==3.22
+      - imagesize==2.0.1
+      - immutables==0.21
+      - importlib_metadata==10.2.0
+      - iniconfig==2.3.1
+      - ipykernel==7.4.0
+      - ipython==9.19.1
+      - ipython_pygments_lexers==1.2.0
+      - isodate==0.7.2
+      - jedi==0.20.2
+      - Jinja2==3.1.6
+      - jsonschema-specifications==2025.9.1
+      - jsonschema==4.26.0
+      - jupyter-book==1.0.4.post1
+      - jupyter-cache==1.0.1
+      - jupyter_client==8.10.0
+      - jupyter_core==5.9.1
+      - kiwisolver==1.5.1
+      - latexcodec==3.0.1
+      - lazy-importer==0.1.0
+      - linkify-it-py==2.2.0
+      - llvmlite==0.50.0
+      - lxml==6.2.1
+      - markdown-it-py==3.0.0
+      - MarkupSafe==3.0.4
+      - matplotlib-inline==0.2.2
+      - matplotlib==3.11.2
+      - mdit-py-plugins==0.7.0
+      - mdurl==0.1.2
+      - myst-nb==1.4.0
+      - myst-parser==3.0.1
+      - nbclient==0.11.0
+      - nbformat==5.11.1
+      - nest-asyncio2==1.7.4
+      - netCDF4==1.7.5.1.post1
+      - numba==0.68.1
+      - numpy==2.4.6
+      - OWSLib==0.35.0
+      - packaging==25.0
+      - pandas==3.1.2
+      - parso==0.8.8
+      - pendulum==3.3.0
+      - pexpect==4.9.0
+      - pillow==13.0.0
+      - platformdirs==4.14.10
+      - pluggy==1.7.0
+      - prompt_toolkit==3.0.53
+      - psutil==7.2.2
+      - ptyprocess==0.7.0
+      - PuLP==3.3.2
+      - pure_eval==0.2.4
+      - pybtex-docutils==1.0.3
+      - pybtex==0.26.1
+      - pydantic==2.14.4
+      - pydantic_core==2.50.5
+      - pydata-sphinx-theme==0.17.1
+      - pygeoif==1.6.0
+      - Pygments==2.21.0
+      - pyparsing==3.3.3
+      - pyproj==3.7.2
+      - pytest==9.2.0
+      - python-dateutil==4.0.0
+      - PyYAML==6.0.4
+      - pyzmq==27.3.0
+      - referencing==0.37.0
+      - regex==2026.12.10
+      - requests==2.34.2
+      - rpds-py==2026.9.1
+      - scipy==1.17.1
+      - shapely==2.2.0
+      - smart_open==7.7.1
+      - smmap==5.0.3
+      - snakemake-executor-plugin-slurm-jobstep==0.6.1
+      - snakemake-executor-plugin-slurm==2.8.0
+      - snakemake-interface-common==1.23.0
+      - snakemake-interface-executor-plugins==9.4.0
+      - snakemake-interface-logger-plugins==2.1.0
+      - snakemake-interface-report-plugins==1.3.0
+      - snakemake-interface-scheduler-plugins==2.0.2
+      - snakemake-interface-storage-plugins==4.4.1
+      - snakemake==9.27.1
+      - snowballstemmer==3.2.1
+      - soupsieve==4.1.4
+      - sphinx-book-theme==1.3.0
+      - sphinx-comments==0.0.3
+      - sphinx-copybutton==0.5.2
+      - sphinx-jupyterbook-latex==1.0.0
+      - sphinx-multitoc-numbering==0.1.3
+      - sphinx-thebe==0.3.1
+      - sphinx-togglebutton==0.4.5
+      - Sphinx==7.4.7
+      - sphinx_design==0.8.0
+      - sphinx_external_toc==1.1.0
+      - sphinxcontrib-applehelp==2.0.0
+      - sphinxcontrib-bibtex==2.7.0
+      - sphinxcontrib-devhelp==2.0.0
+      - sphinxcontrib-htmlhelp==2.1.0
+      - sphinxcontrib-jsmath==2.0.0
+      - sphinxcontrib-qthelp==2.0.0
+      - sphinxcontrib-serializinghtml==2.0.0
+      - SQLAlchemy==2.0.59
+      - sqlmodel==0.0.37
+      - stack-data==0.6.3
+      - tabulate==0.10.0
+      - tenacity==9.2.1
+      - throttler==1.2.3
+      - tornado==6.6.2
+      - traitlets==5.16.1
+      - typing-inspection==0.4.5
+      - typing_extensions==4.16.0
+      - tzdata==2026.6
+      - urllib3==2.8.0
+      - validators==0.36.0
+      - wcwidth==0.9.6
+      - wrapt==2.5.2
+      - xarray==2026.9.0
+      - yte==1.9.4
+      - zipp==4.1.2

@@ -13,7 +13,7 @@ rule analyse_study:
     log:
         "logs/analyse/{study}/omega{omega}.log",
     wildcard_constraints:
-        study="[^/]+",
+        study=paths.STUDY_NAME,
         omega="[^/]+",
     script:
         "../scripts/analyse_study.py"
@@ -49,6 +49,6 @@ rule regime_map:
     log:
         "logs/maps/{study}.log",
     wildcard_constraints:
-        study="[^/]+",
+        study=paths.STUDY_NAME,
     script:
         "../scripts/regime_map.py"

@@ -45,5 +45,5 @@ rule book:
          && python -m cvbvs.report assemble --results results --book $(dirname {input.config:q}) \
               --out results/book/src \
          && jupyter-book build results/book/src --path-output results/book -W -n --keep-going \
-        ) > {log} 2>&1
+        ) > {log:q} 2>&1
         """

@@ -1,19 +1,28 @@
 # Configuration, its validation, and the mapping between studies and file names.
 import json
+import os
 import sys
 from importlib.machinery import EXTENSION_SUFFIXES
 from pathlib import Path
 
 from cvbvs.paper.vocabulary import TABLE_STUDIES
 from cvbvs.pipeline import paths
-from cvbvs.pipeline.config import ConfigError, check_config
+from cvbvs.pipeline.config import ConfigError, check_config, load_config
 from cvbvs.pipeline.studies import batch_job
 from cvbvs.plots.catalogue import PAPER_FIGURES  # the figures' inputs: no matplotlib
 from cvbvs.solve import aot
 
 # The one gate: cvbvs/pipeline/config.schema.yaml (its defaults filled into `config`), then
 # the checks that need the model.  A bad config stops here, before any job, naming the field.
+DEFAULT_CONFIG = "config/config.yaml"
 try:
+    _settings = workflow.config_settings
+    _files = [str(p) for p in _settings.configfiles]
+    if not _settings.replace_workflow_config and (Path(DEFAULT_CONFIG).is_file() or not _files):
+        _files.insert(0, DEFAULT_CONFIG)
+    _loaded = load_config(_files, _settings.config)
+    config.clear()
+    config.update(_loaded)
     STUDIES = check_config(config)
 except ConfigError as err:
     sys.exit(f"cvbvs: invalid configuration: {err}")
@@ -32,14 +41,23 @@ for _p in POINTS.values():
 # the modules a job runs through (its command line, its job type, its output file).
 # Snakemake does not follow imports, so naming these files as inputs is what makes an edit
 # of the model or integrator rerun the sims.
-PACKAGE = Path(workflow.basedir) / "cvbvs"
+# Paths relative to the working directory (the project): Snakemake records every input's
+# path, so an absolute one would change when the project is copied or moved (to a cluster)
+# and rerun every simulation there.
+WORKFLOW_DIR = Path(os.path.relpath(workflow.basedir))
+PACKAGE = WORKFLOW_DIR / "cvbvs"
+# Jobs run the workflow's own package -- the files named as their inputs -- whatever is
+# installed in the environment (with --use-conda the environment holds only the pinned
+# dependencies: workflow/envs/cvbvs.yaml).
+os.environ["PYTHONPATH"] = os.pathsep.join(
+    [os.path.abspath(workflow.basedir)] + [p for p in [os.environ.get("PYTHONPATH")] if p])
 CORE_SOURCES = sorted(
     str(p) for folder in ("model", "solve") for p in (PACKAGE / folder).rglob("*")
     if p.is_file() and p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts
 ) + [str(PACKAGE / f) for f in ("cli.py", "pipeline/jobs.py", "pipeline/pointfile.py",
-                                 "pipeline/paths.py")]
+                                 "pipeline/paths.py", "pipeline/output.py")]
 LAYOUT_SOURCES = [str(PACKAGE / "pipeline" / f) for f in ("dataset.py", "gather.py",
-                                                          "pointfile.py")]
+                                                          "pointfile.py", "output.py")]
 # One file standing for all of CORE_SOURCES (their content hashes), so that each of ~2 000
 # per-value jobs has three inputs instead of fifteen: the scheduler hashes every job's
 # inputs each round, and that cost grows with jobs x inputs.
@@ -172,7 +190,7 @@ def all_maps():
 
 
 # --- the book ------------------------------------------------------------------------------
-BOOK_DIR = Path(workflow.basedir) / "book"
+BOOK_DIR = WORKFLOW_DIR / "book"
 BOOK_SOURCES = sorted(str(p) for p in BOOK_DIR.rglob("*") if p.is_file()
                       and "_build" not in p.parts and "__pycache__" not in p.parts)
 REPORT_SOURCES = sorted(str(p) for p in (PACKAGE / "report").glob("*.py")) + [

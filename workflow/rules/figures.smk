@@ -17,7 +17,7 @@ rule figure:
         name="[A-Za-z0-9_.-]+",
     shell:
         "python -m cvbvs.plots paper {wildcards.name} $(dirname {output.png:q})/{wildcards.name} "
-        "--inputs {input.data:q} > {log} 2>&1"
+        "--inputs {input.data:q} > {log:q} 2>&1"
 
 
 rule regime_map_figure:
@@ -32,10 +32,10 @@ rule regime_map_figure:
     log:
         "logs/figures/maps/{study}.log",
     wildcard_constraints:
-        study="[^/]+",
+        study=paths.STUDY_NAME,
     shell:
         "python -m cvbvs.plots figure regime_map $(dirname {output.png:q})/{wildcards.study} "
-        "{input.data} > {log} 2>&1"
+        "{input.data:q} > {log:q} 2>&1"
 
 
 rule continuation_figure:
@@ -54,4 +54,4 @@ rule continuation_figure:
         name="[^/]+",
     shell:
         "python -m cvbvs.plots figure continuation $(dirname {output.png:q})/{wildcards.name} "
-        "{input.data} > {log} 2>&1"
+        "{input.data:q} > {log:q} 2>&1"

@@ -16,7 +16,7 @@ rule gather_study:
     log:
         "logs/gather/{study}/omega{omega}.log",
     wildcard_constraints:
-        study="[^/]+",
+        study=paths.STUDY_NAME,
         omega="[^/]+",
     script:
         "../scripts/gather_study.py"

@@ -16,9 +16,9 @@ rule compile_kernel:
     shell:
         """
         if [ {params.mode} = aot ]; then
-            python -m cvbvs.solve.aot $(dirname {output}) > {log} 2>&1
+            python -m cvbvs.solve.aot $(dirname {output:q}) > {log:q} 2>&1
         else
-            python -c 'from cvbvs.solve.kernels import integrate_steps' > {log} 2>&1 && touch {output}
+            python -c 'from cvbvs.solve.kernels import integrate_steps' > {log:q} 2>&1 && touch {output:q}
         fi
         """
 
@@ -36,7 +36,7 @@ rule core_fingerprint:
     shell:
         # hash the content; keep the paths relative to the package (a moved checkout
         # is the same code)
-        "(sha256sum {input} | sed 's| .*/cvbvs/| cvbvs/|') > {output} 2> {log}"
+        "(sha256sum {input:q} | sed 's| .*/cvbvs/| cvbvs/|') > {output:q} 2> {log:q}"
 
 
 rule simulate_batch:
@@ -55,12 +55,12 @@ rule simulate_batch:
     log:
         "logs/batches/{study}/omega{omega}/{batch}.log",
     wildcard_constraints:
-        study="[^/]+",
+        study=paths.STUDY_NAME,
         omega="[^/]+",
         batch="b[0-9]+",
     shell:
-        "CVBVS_AOT_DIR=$(dirname {input.kernel}) python -m cvbvs batch --job {params.job:q} "
-        "-q -o {output} 2> {log}"
+        "CVBVS_AOT_DIR=$(dirname {input.kernel:q}) python -m cvbvs batch --job {params.job:q} "
+        "-o {output:q} 2> {log:q}"
 
 
 rule simulate_value:
@@ -78,9 +78,9 @@ rule simulate_value:
     log:
         "logs/sims/{study}/omega{omega}/{key}.log",
     wildcard_constraints:
-        study="[^/]+",
+        study=paths.STUDY_NAME,
         omega="[^/]+",
         key="[^/]+",
     shell:
-        "CVBVS_AOT_DIR=$(dirname {input.kernel}) python -m cvbvs point --job {params.job:q} "
-        "-q -o {output} 2> {log}"
+        "CVBVS_AOT_DIR=$(dirname {input.kernel:q}) python -m cvbvs point --job {params.job:q} "
+        "-q -o {output:q} 2> {log:q}"

@@ -1,14 +1,13 @@
 """Regenerate one of the paper's Tables 2-5 from the analysed study datasets (thin)."""
 import shutil
-import sys
 import tempfile
 from pathlib import Path
 
 from cvbvs.analysis.tables import write_table
 from cvbvs.pipeline.dataset import open_dataset
+from cvbvs.pipeline.output import script_log
 
-with open(snakemake.log[0], "w") as log:  # noqa: F821  (snakemake injects this object)
-    sys.stderr = log
+with script_log(snakemake.log[0]) as log:  # noqa: F821  (snakemake injects this object)
     table = int(snakemake.wildcards.n)  # noqa: F821
     analyses = [open_dataset(p) for p in snakemake.input.analysed]  # noqa: F821
     with tempfile.TemporaryDirectory(dir=Path(snakemake.output.csv).parent) as tmp:  # noqa: F821
