@@ -101,14 +101,15 @@ def test_point_dataset_layout(tmp_path):
     assert not list(tmp_path.glob(".*tmp"))
 
 
-def test_write_netcdf_leaves_no_partial_file(tmp_path):
-    class Broken:
-        def to_netcdf(self, path, engine):
-            open(path, "w").write("half")
-            raise KeyboardInterrupt
+def test_an_interrupted_write_leaves_no_partial_file(tmp_path):
+    from cvbvs.pipeline.output import atomic_write
+
+    def broken(path):  # what write_netcdf and write_point_npz hand to atomic_write
+        open(path, "w").write("half")
+        raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
-        write_netcdf(Broken(), tmp_path / "out.nc")
+        atomic_write(tmp_path / "out.nc", broken)
     assert list(tmp_path.iterdir()) == []
 
 
