@@ -42,7 +42,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Mapping
 
 from .paths import format_number
-from ..model.dimensionless import OVERRIDABLE, coefficients, geometry_clash
+from ..model.dimensionless import DX_SETS, OVERRIDABLE, coefficients, geometry_clash
 from ..model.system import assemble
 from ..model.profile import ProfileError, load_profile
 from .config import ConfigError
@@ -289,7 +289,8 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
                 for k in ("b", "x0", "dx") if k == parameter or k in fixed}
     clash = geometry_clash(profile.options["dx_moves"], geometry)
     if clash:
-        fields = " and ".join(f"{here}.{f}" for f in geometry.values())
+        named = [k for k in geometry if k == "dx" or k in DX_SETS[profile.options["dx_moves"]]]
+        fields = " and ".join(f"{here}.{geometry[k]}" for k in named)
         raise ConfigError(f"{fields}: {clash}")
     settings = {**global_settings, **(spec.get("settings") or {})}
     for key in settings:
