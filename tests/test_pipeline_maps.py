@@ -126,7 +126,10 @@ def test_slurm_profile_groups_jobs_in_a_dry_run(tmp_path):
                  "grid": {"step": 1.4725e10, "first": 2, "last": 121}, "omegas": [1.95]},
         "rows": {**MAP, "omegas": {"from": 1.0, "to": 4.0, "num": 10}}}}
     write_config(work, config)
-    counts, text = dry_run_counts(work, "--profile", str(work / "profiles" / "slurm"))
+    # (--quiet host: show the per-job blocks, which name the groups, that the default
+    # profile's quiet: [rules] leaves out)
+    counts, text = dry_run_counts(work, "--profile", str(work / "profiles" / "slurm"),
+                                  "--quiet", "host")
     assert counts["simulate_value"] == 120 and counts["simulate_batch"] == 10
     groups = re.findall(r"Group job (\w+)", text)
     assert groups.count("values") == math.ceil(120 / 50)

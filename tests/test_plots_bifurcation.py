@@ -22,9 +22,8 @@ def test_axes_labels_and_offsets_without_motion():
     assert len(fig.axes) == 2 and len(axes) == 2
     for ax, dof in zip(axes, ("y2", "yb1")):
         ylabel = flat(ax.get_ylabel())
-        assert ylabel.startswith(f"{dof}: ")
-        assert ds["poincare_displacement"].attrs["long_name"] in ylabel
-        assert r"10^{-6}" in ylabel  # scale note instead of 0.000004-style ticks
+        assert ylabel == f"{st.symbol('poincare_displacement', dof)} ($10^{{-6}}$)"
+        # the scale as a journal prints it, not 0.000004-style ticks nor a "[x10^-6]" unit
         got = ax.collections[0].get_offsets()
         want = ds["poincare_displacement"].sel(dof=dof).values  # (kbN, period)
         x = np.repeat(ds["kbN"].values, want.shape[1])

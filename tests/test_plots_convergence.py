@@ -33,10 +33,9 @@ def test_figure_lines_and_measure_panel():
     assert lines["n=3"].get_linestyle() == "-"
     y = ds["displacement"].isel(n_modes=1).sel(dof="y2").values[-2 * 16:]
     np.testing.assert_array_equal(lines["n=2"].get_ydata(), y)
-    assert a.get_ylabel().startswith("y2: displacement / L")
+    assert a.get_ylabel().startswith("$y_2$")
     c = fig.axes[2]
-    assert "beam displacement under the vehicle y_b(b, tau) / L" in " ".join(
-        c.get_ylabel().split())
+    assert c.get_ylabel().startswith(r"$y_b(b,\tau)$")
     d = fig.axes[3]
     assert d.get_yscale() == "log"
     measures = {ln.get_gid(): ln for ln in d.lines}
