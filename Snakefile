@@ -13,6 +13,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/gather.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/basins.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/book.smk"
 

@@ -86,7 +86,8 @@ def cmd_point(args) -> int:
         # the light per-value format of a sweep: numpy only, no xarray/netCDF4 import
         from .pipeline.pointfile import write_point_npz
 
-        path = write_point_npz(result, args.output, job=args.job or "")
+        path = write_point_npz(result, args.output, job=args.job or "",
+                               found=_several_starts(result, job.starts))
     else:
         from .pipeline.dataset import point_dataset, write_netcdf
 
@@ -97,6 +98,15 @@ def cmd_point(args) -> int:
               f"y2 Poincare samples in [{p.min():.4e}, {p.max():.4e}]; wrote {path}")
     # An unbounded trajectory is a result, not a failure: it is recorded in the file.
     return 0
+
+
+def _several_starts(result, starts: dict, arrived=None):
+    """The multi-start record of a point whose job asks for several starts (else None)."""
+    if not starts or result.status != "ok":
+        return None
+    from .pipeline.multistart import run_starts
+
+    return run_starts(result, starts, arrived)
 
 
 def cmd_batch(args) -> int:
@@ -110,13 +120,28 @@ def cmd_batch(args) -> int:
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
     try:
-        for key, point_job, result in BatchJob.from_json(args.job).run():
-            write_point_npz(result, out / f"{key}.npz", job=point_job.to_json())
+        batch = BatchJob.from_json(args.job)
+        arrived = None  # the state a continuation brings to the next point
+        for key, point_job, result in batch.run():
+            found = _several_starts(result, batch.starts,
+                                    arrived if result.continued_from is not None else None)
+            write_point_npz(result, out / f"{key}.npz", job=point_job.to_json(), found=found)
+            arrived = result.final_state
             if not args.quiet:
                 print(f"{key}: {result.status} ({result.wall_time:.2f} s)")
     except ProfileError as err:
         print(f"cvbvs batch: {err}", file=sys.stderr)
         return 2
+    return 0
+
+
+def cmd_basin(args) -> int:
+    """A basin-of-attraction slice (cvbvs.pipeline.basins) to a NetCDF file."""
+    from .pipeline.basins import Basin, compute_basin
+    from .pipeline.dataset import write_netcdf
+
+    ds = compute_basin(Basin.from_json(args.job))
+    write_netcdf(ds, args.output)
     return 0
 
 
@@ -199,6 +224,15 @@ def build_parser() -> argparse.ArgumentParser:
     batch.add_argument("-o", "--output", required=True, help="directory for <key>.npz files")
     batch.add_argument("-q", "--quiet", action="store_true", help="no per-point summary")
     batch.set_defaults(func=cmd_batch)
+
+    basin = sub.add_parser(
+        "basin", help="a basin-of-attraction slice at one point into a NetCDF file",
+        description="Run a point's several starts, then a grid of starts over two state "
+                    "coordinates, each classified by the attractor it reaches.")
+    basin.add_argument("--job", metavar="JSON", required=True,
+                       help="the slice as JSON (cvbvs.pipeline.basins.Basin.to_json)")
+    basin.add_argument("-o", "--output", required=True, help="the NetCDF file to write")
+    basin.set_defaults(func=cmd_basin)
 
     prof = sub.add_parser("profile", help="list, show or describe parameter profiles")
     prof.add_argument("action", choices=("list", "show", "fields"))

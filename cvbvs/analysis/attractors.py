@@ -153,12 +153,16 @@ def find_attractors(advance: Advance, starts: Sequence[np.ndarray], *, chunk: in
 
     ``known``: attractors found before (e.g. by the multi-start run of a basin figure's
     point); a start that reaches one of them stops early and counts for it.  ``columns``:
-    which state columns are compared (default all).  ``scale``: the common scale (default: the
-    known attractors', else the first finished start's).
+    which state columns are compared (default all).  ``scale``: the common scale of the
+    identity tests, per column (default: the known attractors', else the first finished
+    start's); each chunk is classified on its own scale, as a single run is.
     """
     attractors = [Attractor(a.label, a.samples, a.final_state, []) for a in known]
     if scale is None and attractors:
         scale = common_scale([a.samples for a in attractors])
+    elif scale is not None:  # a coordinate the motion barely moves must not decide
+        scale = np.asarray(scale, float)
+        scale = np.maximum(scale, 1e-6 * scale.max())
     reached = np.full(len(starts), -1)
     periods = np.zeros(len(starts), dtype=int)
     cols = slice(None) if columns is None else list(columns)
@@ -171,8 +175,10 @@ def find_attractors(advance: Advance, starts: Sequence[np.ndarray], *, chunk: in
             if status != 0 or not np.isfinite(x).all():
                 label = UNBOUNDED
             else:
+                # the motion by the classifier's own scale (the chunk's), the identity by
+                # the common one
+                label = classify(x, **classify_options).motion
                 s = attractor_scale(x) if scale is None else scale
-                label = classify(x, scale=s, **classify_options).motion
                 if period_of(label) is None and c + 1 < max_chunks and not any(
                         a.period and cycle_distance(x[-a.period:], a.cycle(), s) <= tol
                         for a in attractors):

@@ -124,8 +124,12 @@ def _message(error) -> str:
 
 
 def _apply_defaults(sub: dict[str, Any], instance) -> None:
-    """Fill in the schema's ``default:`` values (of objects' properties, recursively)."""
+    """Fill in the schema's ``default:`` values (of objects' properties and of the items of
+    arrays, recursively)."""
     sub = _resolve(sub)
+    if isinstance(instance, list) and isinstance(sub.get("items"), dict):
+        for item in instance:
+            _apply_defaults(sub["items"], item)
     if not isinstance(instance, MutableMapping):
         return
     for key, prop in sub.get("properties", {}).items():

@@ -28,6 +28,38 @@ properties:
     type: object
     minProperties: 1
     additionalProperties: {$ref: "#/$defs/study"}
+  basins:
+    description: >-
+      basin-of-attraction slices at chosen points (cvbvs.pipeline.basins): a grid of starts
+      over two state coordinates, the rest at the static equilibrium
+    type: array
+    default: []
+    items:
+      type: object
+      additionalProperties: false
+      required: [study, value]
+      properties:
+        study: {type: string, description: a study with `starts` (its settings and starts)}
+        value: {type: number, description: the value of the study's parameter}
+        omega: {type: number, exclusiveMinimum: 0, description: "default: the study's first"}
+        axes:
+          description: two state coordinates, a dof (y1, y2, yb1 ..) or its velocity (dy2 ..)
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {type: string}
+          default: [y2, dy2]
+        grid: {type: integer, minimum: 2, maximum: 200, default: 30, description: starts per axis}
+        span:
+          type: number
+          exclusiveMinimum: 0
+          default: 3.0
+          description: half-width of each axis in linearised response amplitudes
+        periods:
+          type: integer
+          minimum: 10
+          default: 600
+          description: the budget of forcing periods of one start (it stops earlier on a known attractor)
 $defs:
   grid:
     oneOf:
@@ -105,3 +137,18 @@ $defs:
       parameter: {type: string, enum: [kbN, kbL, mu, fp, f0, b, x0, dx, n_modes]}
       profile: {type: string, description: built-in profile name or YAML path}
       settings: {$ref: "#/$defs/settings"}
+      starts:
+        description: >-
+          several starts per value, every distinct attractor recorded (cvbvs.pipeline.multistart)
+        type: object
+        additionalProperties: false
+        properties:
+          random: {type: integer, minimum: 0, maximum: 64, default: 4,
+                   description: seeded random starts around the static equilibrium}
+          seed: {type: integer, minimum: 0, default: 1}
+          continuation: {type: boolean, default: true,
+                         description: "in a continuation sweep, also the state it arrived with"}
+          robustness:
+            type: boolean
+            default: false
+            description: rerun every start at twice the steps per period; a label is robust when both reach the same attractor

@@ -261,3 +261,84 @@ def lyapunov_variables(parameter: str, log_growths: list, settings: dict[str, An
         "lyapunov_periods": (parameter, np.array([r["periods"] for r in rows], dtype=np.int32)),
         "lyapunov_tolerance_met": (parameter, np.array(met, dtype=np.int8)),
     }
+
+
+#: the variables of several starts per value (cvbvs.pipeline.multistart), along `attractor`
+ATTRACTOR_VARIABLES: dict[str, tuple[str, str]] = {
+    "n_attractors": ("number of distinct attractors the starts of this value reached", "1"),
+    "attractor_motion": ("motion of each distinct attractor (codes as motion)", "1"),
+    "attractor_share": ("fraction of the starts of this value that reached the attractor", "1"),
+    "attractor_lyapunov_per_period": ("largest Lyapunov exponent per forcing period on the "
+                                      "attractor", "1"),
+    "attractor_lyapunov_ci_low": ("lower bound of the confidence interval of "
+                                  "attractor_lyapunov_per_period", "1"),
+    "attractor_lyapunov_ci_high": ("upper bound of the confidence interval of "
+                                   "attractor_lyapunov_per_period", "1"),
+    "attractor_robust": ("every start that reached the attractor reaches it at twice the "
+                         "steps per period too", "1"),
+    "attractor_poincare_displacement": ("Poincare samples of displacement / L on the "
+                                        "attractor", "1"),
+}
+
+
+def attractor_variables(parameter: str, metas: list, m_max: int) -> dict[str, tuple]:
+    """The several-starts variables of a study (metadata "attractors" of its point files,
+    see :func:`cvbvs.pipeline.pointfile.write_point_npz`), NaN/fill-padded to the most
+    attractors of any value; {} when no point file has them."""
+    from ..analysis.classify import motion_code
+
+    rows = [meta.get("attractors") or [] for meta in metas]
+    if not any(rows):
+        return {}
+    n_att = max(len(r) for r in rows)
+    n_samp = max(len(a["poincare"]) for r in rows for a in r)
+    shape = (len(rows), n_att)
+    motion = np.full(shape, -1, dtype=np.int16)
+    robust = np.full(shape, -1, dtype=np.int8)
+    floats = {k: np.full(shape, np.nan) for k in ("share", "lyapunov_per_period",
+                                                    "lyapunov_ci_low", "lyapunov_ci_high")}
+    samples = np.full(shape + (n_samp, m_max), np.nan)
+    for i, row in enumerate(rows):
+        for j, a in enumerate(row):
+            motion[i, j] = motion_code(a["label"])
+            robust[i, j] = -1 if a.get("robust") is None else int(a["robust"])
+            for k in floats:
+                floats[k][i, j] = a[k]
+            p = np.asarray(a["poincare"], float)
+            m = p.shape[1] // 2
+            samples[i, j, :p.shape[0], :m] = p[:, :m]
+    return {
+        "n_attractors": (parameter, np.array([len(r) for r in rows], dtype=np.int16)),
+        "attractor_motion": ((parameter, "attractor"), motion),
+        "attractor_robust": ((parameter, "attractor"), robust),
+        **{f"attractor_{k}": ((parameter, "attractor"), v) for k, v in floats.items()},
+        "attractor_poincare_displacement": ((parameter, "attractor", "attractor_period", "dof"),
+                                            samples),
+    }
+
+
+def attractor_attributes(ds) -> None:
+    """CF attributes of the variables of :func:`attractor_variables` (if present)."""
+    from ..analysis.classify import motion_flags
+
+    if "attractor_motion" not in ds:
+        return
+    for name, (long_name, units) in ATTRACTOR_VARIABLES.items():
+        ds[name].attrs.update(long_name=long_name, units=units)
+    values, meanings = motion_flags()
+    ds["attractor_motion"].attrs.update(flag_values=np.array(values, dtype=np.int16),
+                                        flag_meanings=meanings)
+    ds["attractor_motion"].encoding["_FillValue"] = np.int16(-1)
+    ds["attractor_robust"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
+                                        flag_meanings="not_robust robust")
+    ds["attractor_robust"].encoding["_FillValue"] = np.int8(-1)
+    ds["attractor_poincare_displacement"].encoding.update(zlib=True, complevel=4)
+    for bound in ("attractor_lyapunov_ci_low", "attractor_lyapunov_ci_high"):
+        ds[bound].attrs["confidence_level"] = CONFIDENCE
+    ds["attractor"] = ("attractor", np.arange(ds.sizes["attractor"]))
+    ds["attractor"].attrs.update(long_name="index of a distinct attractor of the value, in "
+                                           "order of discovery (0: the one from rest)",
+                                 units="1")
+    ds["attractor_period"] = ("attractor_period", np.arange(ds.sizes["attractor_period"]))
+    ds["attractor_period"].attrs.update(long_name="index of the attractor's Poincare sample",
+                                        units="1")

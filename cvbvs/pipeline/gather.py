@@ -9,7 +9,8 @@ from typing import Any
 import numpy as np
 
 from .dataset import (PARAMETERS, STUDY_VARIABLES, VARIABLES, _attrs, _lyapunov_attributes,
-                      dof_names, lyapunov_variables, provenance)
+                      attractor_attributes, attractor_variables, dof_names, lyapunov_variables,
+                      provenance)
 
 
 def read_study_points(paths: list, study: dict[str, Any]) -> list:
@@ -102,6 +103,8 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
                 "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
                 "lyapunov_log_growth": ((parameter, "lyapunov_period"), growth),
                 **lyapunov,
+                # several starts per value (studies with `starts`): along `attractor`
+                **attractor_variables(parameter, [m for _, m in records], m_max),
                 "lyapunov_per_tau": (parameter, lyapunov["lyapunov_per_period"][1]
                                      * per_value("omega_tau") / (2 * np.pi)),
             },
@@ -130,6 +133,7 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     ds["status"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
                               flag_meanings="ok unbounded")
     _lyapunov_attributes(ds)
+    attractor_attributes(ds)
     # padded to the longest run (up to lyapunov_max_periods): mostly NaN, which compresses
     ds["lyapunov_log_growth"].encoding.update(zlib=True, complevel=4)
     first = records[0][1]

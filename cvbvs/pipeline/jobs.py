@@ -21,11 +21,15 @@ class PointJob:
     overrides: dict = field(default_factory=dict)  #: dimensionless parameters (omega, kbN ..)
     settings: dict = field(default_factory=dict)  #: fields of RunSettings
     options: dict = field(default_factory=dict)  #: over the profile's options
+    #: several starts (cvbvs.pipeline.multistart: random, seed, continuation, robustness)
+    starts: dict = field(default_factory=dict)
 
     def to_json(self) -> str:
         job = {"profile": self.profile, "overrides": self.overrides, "settings": self.settings}
         if self.options:
             job["options"] = self.options
+        if self.starts:
+            job["starts"] = self.starts
         return json.dumps(job, sort_keys=True)
 
     @classmethod
@@ -33,7 +37,8 @@ class PointJob:
         job = json.loads(text)
         return cls(profile=job["profile"], overrides=dict(job.get("overrides") or {}),
                    settings=dict(job.get("settings") or {}),
-                   options=dict(job.get("options") or {}))
+                   options=dict(job.get("options") or {}),
+                   starts=dict(job.get("starts") or {}))
 
     def updated(self, overrides: dict | None = None, settings: dict | None = None) -> "PointJob":
         """This job with some overrides and settings replaced (the command line's --set)."""
@@ -55,6 +60,7 @@ class BatchJob:
     points: tuple  #: ((key, overrides), ...) in run order
     continuation: bool = False  #: each point starts from the previous point's final state
     options: dict = field(default_factory=dict)
+    starts: dict = field(default_factory=dict)  #: as PointJob.starts
 
     @classmethod
     def from_points(cls, points) -> "BatchJob":
@@ -62,7 +68,8 @@ class BatchJob:
         first = points[0]
         return cls(profile=first.profile, settings=first.settings,
                    points=tuple((p.key, p.overrides) for p in points),
-                   continuation=first.continues, options=first.options)
+                   continuation=first.continues, options=first.options,
+                   starts=first.starts)
 
     def to_json(self) -> str:
         job = {"profile": self.profile, "settings": self.settings,
@@ -70,6 +77,8 @@ class BatchJob:
                "points": [{"key": k, "overrides": ov} for k, ov in self.points]}
         if self.options:
             job["options"] = self.options
+        if self.starts:
+            job["starts"] = self.starts
         return json.dumps(job, sort_keys=True)
 
     @classmethod
@@ -78,11 +87,12 @@ class BatchJob:
         return cls(profile=job["profile"], settings=dict(job.get("settings") or {}),
                    points=tuple((p["key"], p["overrides"]) for p in job["points"]),
                    continuation=bool(job.get("continuation", False)),
-                   options=dict(job.get("options") or {}))
+                   options=dict(job.get("options") or {}),
+                   starts=dict(job.get("starts") or {}))
 
     def point_job(self, overrides: dict) -> PointJob:
         """The job one of its points would be on its own (the provenance of its file)."""
-        return PointJob(self.profile, overrides, self.settings, self.options)
+        return PointJob(self.profile, overrides, self.settings, self.options, self.starts)
 
     def run(self) -> Iterator[tuple[str, PointJob, Any]]:
         """(key, the point's own job, its Result) for each point, in run order."""

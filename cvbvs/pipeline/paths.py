@@ -82,6 +82,15 @@ def continuation_figure_stem(name: str) -> str:
     return f"{RESULTS}/figures/continuation/{name}"
 
 
+def basin_file(name: str) -> str:
+    """A basin-of-attraction slice (config ``basins``; name: :attr:`Basin.name`)."""
+    return f"{RESULTS}/basins/{name}.nc"
+
+
+def basin_figure_stem(name: str) -> str:
+    return f"{RESULTS}/figures/basins/{name}"
+
+
 def table_file(n: int | str, kind: str = "markdown") -> str:
     """Table n of the paper regenerated: ``csv``, ``markdown`` or its ``comparison``."""
     suffix = {"csv": ".csv", "markdown": ".md", "comparison": "-comparison.md"}[kind]

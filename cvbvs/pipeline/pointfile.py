@@ -16,9 +16,11 @@ from .paths import regenerate_command
 POINT_ARRAYS = ("poincare", "dense", "poincare_time", "dense_time", "q_static", "log_growth")
 
 
-def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
+def write_point_npz(result, path: str | os.PathLike, job: str = "", found=None) -> Path:
     """Write one sweep value atomically.  ``job`` is the point's job as JSON
-    (:meth:`cvbvs.pipeline.jobs.PointJob.to_json`); it is stored as the metadata's "spec"."""
+    (:meth:`cvbvs.pipeline.jobs.PointJob.to_json`); it is stored as the metadata's "spec".
+    ``found``: the :class:`~cvbvs.pipeline.multistart.Found` of several starts, stored as
+    the metadata's "attractors" (one record per distinct attractor) and "starts"."""
     from ..model.system import static_equilibrium
 
     path = Path(path)
@@ -40,6 +42,11 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "") -> Path:
 
         meta["lyapunov"] = summary(result.log_growth, result.settings.lyapunov_rtol,
                                    result.settings.lyapunov_atol)
+    if found is not None:
+        meta["attractors"] = found.records
+        meta["starts"] = {"names": found.names, "reached": found.outcome.reached.tolist(),
+                          "periods": found.outcome.periods.tolist(),
+                          "kernel_seconds": found.kernel_seconds}
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
         with open(tmp, "wb") as fh:

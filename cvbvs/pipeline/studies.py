@@ -51,7 +51,7 @@ from ..solve.simulate import SETTING_NAMES, RunSettings
 from ..solve.stability import MIN_STEPS_PER_PERIOD, steps_problem
 
 STUDY_KEYS = {"profile", "parameter", "grid", "omegas", "fixed", "options", "settings",
-              "description", "batch", "continuation", "map"}
+              "description", "batch", "continuation", "map", "starts"}
 CONTINUATION = ("up", "down", "both")
 #: significant digits of the values of a {from, to, num} grid (their file names must be stable)
 GRID_DIGITS = 7
@@ -71,6 +71,7 @@ class Point:
     options: dict = field(default_factory=dict, hash=False)  #: over the profile's options
     batch: str = ""  #: the batch job this point runs in ("" : a job of its own)
     continues: bool = False  #: starts from the final state of the point before it in its batch
+    starts: dict = field(default_factory=dict, hash=False)  #: several starts ({}: one)
 
     @property
     def omega_key(self) -> str:
@@ -78,7 +79,8 @@ class Point:
 
     def job(self) -> "PointJob":
         """Everything that determines this point's result (see :mod:`cvbvs.pipeline.jobs`)."""
-        return PointJob(self.profile, self.overrides, self.settings, self.options)
+        return PointJob(self.profile, self.overrides, self.settings, self.options,
+                        self.starts)
 
 
 @dataclass(frozen=True)
@@ -95,6 +97,8 @@ class Study:
     batch: int = 1  #: values per job
     continuation: str | None = None  #: "up" or "down": each value starts where the last ended
     map: bool = False  #: a 2-D regime map over omegas x values is drawn
+    #: several starts per value (cvbvs.pipeline.multistart; {}: the settings' start only)
+    starts: Mapping[str, Any] = field(default_factory=dict)
 
     @property
     def batched(self) -> bool:
@@ -113,7 +117,7 @@ class Study:
                   settings=dict(self.settings), profile=self.profile,
                   options=dict(self.options),
                   batch=f"b{i // size:04d}" if self.batched else "",
-                  continues=self.continuation is not None)
+                  continues=self.continuation is not None, starts=dict(self.starts))
             for w in omegas for i, v in enumerate(self.run_order())
         ]
 
@@ -130,7 +134,8 @@ class Study:
                 "values": list(self.values), "omegas": list(self.omegas),
                 "fixed": dict(self.fixed), "options": dict(self.options),
                 "settings": dict(self.settings), "description": self.description,
-                "batch": self.batch, "continuation": self.continuation, "map": self.map}
+                "batch": self.batch, "continuation": self.continuation, "map": self.map,
+                **({"starts": dict(self.starts)} if self.starts else {})}
 
 
 def batch_job(points: list[Point]) -> BatchJob:
@@ -297,10 +302,30 @@ def load_study(name: str, spec: Mapping[str, Any], global_settings: Mapping[str,
                                f"value cannot start from the last one's state")
     if not isinstance(spec.get("map", False), bool):
         raise ConfigError(f"{here}.map: must be true or false, got {spec['map']!r}")
+    starts = _starts(f"{here}.starts", spec.get("starts"))
     return Study(name=name, profile=str(spec["profile"]), parameter=parameter, values=values,
                  omegas=tuple(omegas), fixed=fixed, settings=settings,
                  description=str(spec.get("description", "")), options=options,
-                 batch=batch, continuation=continuation, map=bool(spec.get("map", False)))
+                 batch=batch, continuation=continuation, map=bool(spec.get("map", False)),
+                 starts=starts)
+
+
+def _starts(here: str, spec) -> dict:
+    """A study's ``starts`` with its defaults ({} when absent: one start per value)."""
+    from .multistart import DEFAULT_STARTS
+
+    if spec is None:
+        return {}
+    if not isinstance(spec, Mapping):
+        raise ConfigError(f"{here}: expected a mapping {sorted(DEFAULT_STARTS)}, got {spec!r}")
+    for key, value in spec.items():
+        if key not in DEFAULT_STARTS:
+            raise ConfigError(f"{here}.{key}: unknown key (allowed: {sorted(DEFAULT_STARTS)})")
+        if type(value) is not type(DEFAULT_STARTS[key]) or (isinstance(value, int)
+                                                           and value < 0):
+            raise ConfigError(f"{here}.{key}: expected a "
+                               f"{type(DEFAULT_STARTS[key]).__name__} >= 0, got {value!r}")
+    return {**DEFAULT_STARTS, **spec}
 
 
 def continuation_pair(study: Study) -> tuple[Study, Study]:

@@ -16,6 +16,7 @@ from typing import Any, Callable, Sequence
 from . import style as st
 from .bifurcation import bifurcation, bifurcation_omegas
 from ..pipeline.figures import PAPER_FIGURES, dataset_path, paper_inputs  # noqa: F401
+from .basin import basin_figure
 from .continuation import continuation
 from .convergence import convergence
 from .envelope import envelope
@@ -35,6 +36,7 @@ FIGURES: dict[str, tuple[Callable, str]] = {
     "envelope": (envelope, "one"),
     "regime_map": (regime_map_figure, "one"),  # input: a map of cvbvs.analysis.regime_map
     "continuation": (continuation, "many"),   # inputs: the -up and -down datasets
+    "basin": (basin_figure, "one"),  # input: a slice of cvbvs.pipeline.basins
 }
 
 

@@ -7,6 +7,7 @@ from pathlib import Path
 from cvbvs.paper.vocabulary import TABLE_STUDIES, is_example
 from cvbvs.pipeline import paths
 from cvbvs.pipeline.config import ConfigError, check_config
+from cvbvs.pipeline.basins import load_basins
 from cvbvs.pipeline.studies import batch_job
 from cvbvs.pipeline.figures import PAPER_FIGURES  # the figures and their inputs: no matplotlib
 from cvbvs.solve import aot
@@ -15,6 +16,7 @@ from cvbvs.solve import aot
 # the checks that need the model.  A bad config stops here, before any job, naming the field.
 try:
     STUDIES = check_config(config)
+    BASINS = {b.name: b for b in load_basins(config, STUDIES)}
 except ConfigError as err:
     sys.exit(f"cvbvs: invalid configuration: {err}")
 
@@ -38,6 +40,17 @@ CORE_SOURCES = sorted(
     if p.is_file() and p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts
 ) + [str(PACKAGE / f) for f in ("cli.py", "pipeline/jobs.py", "pipeline/pointfile.py",
                                  "pipeline/paths.py")]
+# What several starts per value run through as well: inputs of the points of studies with
+# `starts` only, so that an edit of the classifier reruns those and no other simulation.
+MULTISTART_SOURCES = [str(PACKAGE / f) for f in (
+    "pipeline/multistart.py", "analysis/attractors.py", "analysis/classify.py",
+    "analysis/spectrum.py", "analysis/lyapunov.py")]
+
+
+def multistart_sources(item):
+    return MULTISTART_SOURCES if item.starts else []
+
+
 LAYOUT_SOURCES = [str(PACKAGE / "pipeline" / f) for f in ("dataset.py", "gather.py",
                                                           "pointfile.py")]
 # One file standing for all of CORE_SOURCES (their content hashes), so that each of ~2 000
@@ -167,7 +180,8 @@ def continuation_inputs(name):
 def all_figures():
     return ([f"{paths.figure_stem(name)}.png" for name in FIGURE_NAMES]
             + [f"{paths.map_figure_stem(name)}.png" for name in MAP_STUDIES]
-            + [f"{paths.continuation_figure_stem(name)}.png" for name in CONTINUATIONS])
+            + [f"{paths.continuation_figure_stem(name)}.png" for name in CONTINUATIONS]
+            + [f"{paths.basin_figure_stem(name)}.png" for name in BASINS])
 
 
 def all_maps():

@@ -48,6 +48,7 @@ rule simulate_batch:
         core=CORE_FINGERPRINT,
         kernel=KERNEL,
         profile=lambda w: profile_file(batch_of(w)[0]),
+        starts=lambda w: multistart_sources(batch_of(w)[0]),
     output:
         directory(paths.batch_dir("{study}", "{omega}", "{batch}")),
     params:
@@ -71,6 +72,7 @@ rule simulate_value:
         core=CORE_FINGERPRINT,
         kernel=KERNEL,
         profile=lambda w: profile_file(point_of(w)),
+        starts=lambda w: multistart_sources(point_of(w)),
     output:
         paths.sim_file("{study}", "{omega}", "{key}"),
     params:
