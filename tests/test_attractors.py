@@ -71,6 +71,8 @@ def test_cycle_identity_up_to_a_shift():
     other = rng.uniform(-1, 1, (200, 2))
     assert same_attractor("chaotic", cloud, "chaotic", other, scale)
     assert not same_attractor("chaotic", cloud, "chaotic", other + 1.0, scale)
+    assert same_attractor("chaotic", cloud, "quasi-periodic", other, scale)  # both non-periodic
+    assert not same_attractor("chaotic", cloud, "period-3", run_a, scale)
     found = group(["period-3", "period-3", "chaotic"], [run_a, run_b, cloud], scale=scale)
     assert [len(a.starts) for a in found] == [2, 1]
 
