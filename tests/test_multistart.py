@@ -78,3 +78,36 @@ def test_basin_slice_of_the_issue_point(tmp_path):
     assert len(np.unique(reached)) >= 2  # the slice is not one colour
     make_figure("basin", ds, out_stem=tmp_path / "basin")
     assert (tmp_path / "basin.png").stat().st_size > 0
+
+
+def test_bifurcation_figure_shows_other_attractors_and_robustness(point):
+    from cvbvs.analysis.study import analyse_study
+    from cvbvs.pipeline.gather import study_dataset
+    from cvbvs.plots.registry import make_figure
+
+    path, job = point
+    ds = study_dataset([path], "kbN", {"name": "t", "settings": SETTINGS})
+    ds = ds.merge(analyse_study(ds), combine_attrs="override")
+    fig = make_figure("bifurcation", ds)
+    gids = {a.get_gid() for ax in fig.axes for a in ax.get_children()}
+    assert "attractor:other" in gids
+    assert ("not-robust" in gids) == bool((ds["attractor_robust"] == 0).any())
+
+
+def test_book_fragment_lists_the_coexisting_attractors(point, tmp_path):
+    from cvbvs.analysis.study import analyse_study
+    from cvbvs.pipeline.dataset import write_netcdf
+    from cvbvs.pipeline.gather import study_dataset
+    from cvbvs.report.multistability import multistability_md
+
+    path, job = point
+    ds = study_dataset([path], "kbN", {"name": "t", "settings": SETTINGS})
+    ds = ds.merge(analyse_study(ds), combine_attrs="override")
+    write_netcdf(ds, tmp_path / "analysed" / "t" / "omega1.95.nc")
+    text = multistability_md(tmp_path, {"t": {"starts": STARTS, "omegas": [1.95]},
+                                        "other": {"omegas": [1.95]}})
+    n = int(ds["n_attractors"][0])
+    assert "**t**, ω = 1.95" in text and "1 of 1 values multistable" in text
+    assert "**other**" not in text
+    row = next(line for line in text.splitlines() if line.startswith("| 1.55e+12"))
+    assert row.count("λ =") == n

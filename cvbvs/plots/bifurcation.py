@@ -17,6 +17,7 @@ from matplotlib.lines import Line2D
 from matplotlib.transforms import blended_transform_factory
 
 from . import style as st
+from .multistability import NOT_ROBUST, OTHER_ATTRACTORS, draw_attractors
 
 
 def poincare_points(ds, dof: str, variable: str = "poincare_displacement"):
@@ -65,6 +66,8 @@ def draw_bifurcation(ax, ds, dof: str, variable: str = "poincare_displacement",
     mark_unbounded(ax, ds)
     if st.unbounded_mask(ds).any():
         legend.setdefault("unbounded", st.UNBOUNDED_COLOUR)
+    if variable == "poincare_displacement":  # several starts per value (if the study ran them)
+        legend.update(draw_attractors(ax, ds, dof, s))
     p = st.parameter_name(ds)
     st.scale_axis(ax.xaxis, st.parameter_exponent(ds))
     k = st.exponent_for(y)
@@ -113,8 +116,10 @@ def mark_unbounded(ax, ds) -> None:
 def _legend(fig, entries: dict[str, str]) -> None:
     if not entries:
         return
-    handles = [Line2D([], [], ls="none", marker="x" if name == "unbounded" else "o", ms=4,
-                      color=colour, label=name) for name, colour in entries.items()]
+    marker = {"unbounded": "x", NOT_ROBUST: "v"}
+    handles = [Line2D([], [], ls="none", marker=marker.get(name, "o"), ms=4, color=colour,
+                      label=name, fillstyle="none" if name == OTHER_ATTRACTORS else "full")
+               for name, colour in entries.items()]
     fig.legend(handles=handles, loc="outside right upper", ncol=1, handletextpad=0.2,
                title="motion", title_fontsize=7)
 

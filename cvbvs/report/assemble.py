@@ -25,6 +25,7 @@ from pathlib import Path
 import yaml
 
 from . import convergence_limit
+from . import multistability
 from . import dynamics as dyn
 from . import fragments as fr
 from .bookdata import BookData
@@ -85,6 +86,8 @@ def fragments_of(data: BookData) -> dict[str, str]:
         if key != "convergence":
             out[f"studies/{key}.md"] = fr.study_chapter_md(data, key)
     out.update(dynamics_fragments(data))
+    out["multistability.md"] = multistability.multistability_md(data.results,
+                                                                data.params["studies"])
     return out
 
 
@@ -197,7 +200,7 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
     (out / "figures").mkdir(parents=True, exist_ok=True)
     for name in data.figures:
         shutil.copy2(results / "figures" / f"{name}.png", out / "figures" / f"{name}.png")
-    for kind in ("maps", "continuation"):  # the figures of "Where the dynamics live"
+    for kind in ("maps", "continuation", "basins"):  # the figures of "Where the dynamics live"
         for png in sorted((results / "figures" / kind).glob("*.png")):
             (out / "figures" / kind).mkdir(parents=True, exist_ok=True)
             shutil.copy2(png, out / "figures" / kind / png.name)
