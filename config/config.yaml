@@ -117,6 +117,23 @@ studies:
     omegas: [1.95]
     fixed: {fp: 3.1e-2, b: 0.25, x0: 0.5}
     settings: {transient_periods: 1500}     # its damping is weak: the transient lasts longer
+    # Several starts per value (issue 13): rest + 4 seeded random starts, every distinct
+    # attractor recorded.  Measured (benchmarks/multistart.py): 1.5 - 2 times the one-start
+    # run's kernel time per value (starts stop early once on a known attractor; a chaotic
+    # value's starts run their whole budget but share one lambda rerun).
+    starts: {random: 4, seed: 1}
+  diag-kbN-robust:
+    description: >-
+      The diagnostic kbN sweep around kbN = 1.55e12 (where period-1, -2 and -3 coexist, issue
+      13) with several starts, each also run at twice the steps per period: are the labels
+      robust to the step size?
+    profile: diagnostic
+    parameter: kbN
+    grid: {step: 1.4725e+10, first: 100, last: 111}
+    omegas: [1.95]
+    fixed: {fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 1500}
+    starts: {random: 4, seed: 1, robustness: true}
   diag-fp:
     description: Diagnostic profile on the paper's fp grid at omega = 1.95 pi^2
     profile: diagnostic
@@ -333,3 +350,11 @@ studies:
     fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5}
     settings: {transient_periods: 500}
     continuation: both
+
+# Basin-of-attraction slices (issue 13): a grid of starts over two state coordinates (y2 and
+# its velocity here; the rest at the static equilibrium at rest), +- span linearised response
+# amplitudes, each start stopped once it reaches an attractor of the point's several starts
+# (at most `periods` forcing periods).  30 x 30 at the issue's point costs ~2-3 min of kernel.
+basins:
+  - {study: diag-kbN, value: 1.55e+12, omega: 1.95, axes: [y2, dy2], grid: 30, span: 3.0,
+     periods: 600}

@@ -103,3 +103,18 @@ def test_basin_slice_shows_both_and_stops_early(advance, orbits):
     assert set(out.reached) == {0, 1}  # both colours
     # the early stop: a start ends once its samples sit on a known orbit, far below the budget
     assert out.periods.mean() < 0.5 * 10 * 20
+
+
+def test_early_stop_changes_no_assignment(advance):
+    """The early stop against the plain path: every start run its whole budget in one piece,
+    then grouped; the same partition of the starts."""
+    first = find_attractors(advance, [np.zeros(2), np.array([3.0, 0.0])], chunk=20,
+                            max_chunks=10)
+    xs = np.linspace(-3, 3, 7)
+    grid = [np.array([x, v]) for v in xs for x in xs]
+    early = find_attractors(advance, grid, chunk=10, max_chunks=20, known=first.attractors,
+                            scale=first.scale)
+    plain = find_attractors(advance, grid, chunk=200, max_chunks=1, scale=first.scale)
+    pairs = set(zip(early.reached.tolist(), plain.reached.tolist()))
+    assert len(pairs) == len(set(early.reached)) == len(set(plain.reached)) == 2
+    assert early.periods.sum() < 0.5 * plain.periods.sum()

@@ -20,6 +20,7 @@ studies:
     parameter: fp
     grid: {step: 4.2076e-4, first: 60, last: 62}
     omegas: [1.15, 1.95]
+    starts: {random: 1, seed: 1}   # exercises several starts per value and the basin rule
   dx:
     profile: literal
     parameter: dx
@@ -31,3 +32,5 @@ studies:
     parameter: n_modes
     grid: {values: [1, 2, 3]}
     omegas: [1.95]
+basins:
+  - {study: fp, value: 0.0257, omega: 1.95, grid: 3, periods: 40}
