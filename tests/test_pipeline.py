@@ -139,20 +139,27 @@ def edited(path: Path):
 def test_each_stage_reruns_from_the_code_it_depends_on(project):
     n_sims = len(list((project / "results" / "sims").rglob("*.npz")))
     after_gather = downstream(project, datasets=5, tables=3)
+    # the tiny config's basin slice: from the simulation code and the multi-start code on
+    basin = {"basin": 1, "basin_figure": 1}
+    # the study with several starts (fp, two omegas): its points run the classifier too
+    multi = len(list((project / "results" / "sims" / "fp").rglob("*.npz")))
     pkg = project / "cvbvs"
     with edited(pkg / "model" / "system.py"):  # the physics: everything from the simulations on
         assert dry_run_counts(project) == {"core_fingerprint": 1, "simulate_value": n_sims,
-                                           "gather_study": 5, **after_gather}
+                                           "gather_study": 5, **after_gather, **basin}
     with edited(pkg / "solve" / "kernels.py"):  # the integrator: recompiled, then everything
         assert dry_run_counts(project) == {"compile_kernel": 1, "core_fingerprint": 1,
                                            "simulate_value": n_sims, "gather_study": 5,
-                                           **after_gather}
+                                           **after_gather, **basin}
     with edited(pkg / "pipeline" / "dataset.py"):  # the dataset layout: from the gathering on
         assert dry_run_counts(project) == {"gather_study": 5, **after_gather}
-    with edited(pkg / "analysis" / "classify.py"):  # analysis: analysis, tables, figures
-        assert dry_run_counts(project) == after_gather
+    with edited(pkg / "analysis" / "classify.py"):  # analysis: analysis, tables, figures ...
+        # ... and the points with several starts, whose attractors the classifier tells apart
+        assert dry_run_counts(project) == {"simulate_value": multi, "gather_study": 2,
+                                           **after_gather, **basin}
     with edited(pkg / "plots" / "bifurcation.py"):  # a plotting module: only figures
-        assert dry_run_counts(project) == {"figure": after_gather["figure"], "all": 1}
+        assert dry_run_counts(project) == {"figure": after_gather["figure"], "all": 1,
+                                           "basin_figure": 1}
     assert dry_run_counts(project) == {}
 
 
