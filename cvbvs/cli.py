@@ -101,8 +101,9 @@ def cmd_point(args) -> int:
 
 
 def _several_starts(result, starts: dict, arrived=None):
-    """The multi-start record of a point whose job asks for several starts (else None)."""
-    if not starts or result.status != "ok":
+    """The multi-start record of a point whose job asks for several starts (else None); an
+    unbounded run from rest is one outcome among the starts', not a reason to skip them."""
+    if not starts:
         return None
     from .pipeline.multistart import run_starts
 
