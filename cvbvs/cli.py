@@ -134,7 +134,8 @@ def cmd_point(args) -> int:
         # the light per-value format of a sweep: numpy only, no xarray/netCDF4 import
         from .pipeline.pointfile import write_point_npz
 
-        path = write_point_npz(result, args.output, job=args.job or "")
+        path = write_point_npz(result, args.output, job=args.job or "",
+                               found=_several_starts(result, job.starts))
     else:
         from .pipeline.dataset import point_dataset, write_netcdf
 
@@ -146,6 +147,16 @@ def cmd_point(args) -> int:
               f"y2 Poincare samples in [{p.min():.4e}, {p.max():.4e}]; wrote {path}")
     # An unbounded trajectory is a result, not a failure: it is recorded in the file.
     return 0
+
+
+def _several_starts(result, starts: dict, arrived=None):
+    """The multi-start record of a point whose job asks for several starts (else None); an
+    unbounded run from rest is one outcome among the starts', not a reason to skip them."""
+    if not starts:
+        return None
+    from .pipeline.multistart import run_starts
+
+    return run_starts(result, starts, arrived)
 
 
 def cmd_batch(args) -> int:
@@ -161,8 +172,12 @@ def cmd_batch(args) -> int:
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
     start, n = time.perf_counter(), len(job.points)
+    arrived = None  # the state a continuation brings to the next point
     for i, (key, point_job, result) in enumerate(job.run(), 1):
-        write_point_npz(result, out / f"{key}.npz", job=point_job.to_json())
+        found = _several_starts(result, job.starts,
+                                arrived if result.continued_from is not None else None)
+        write_point_npz(result, out / f"{key}.npz", job=point_job.to_json(), found=found)
+        arrived = result.final_state
         if not args.quiet:
             print(f"[{i}/{n}] {key}: {result.status} (kernel {result.wall_time:.2f} s, "
                   f"{time.perf_counter() - start:.1f} s so far)", file=sys.stderr, flush=True)
@@ -177,6 +192,16 @@ def cmd_check(args) -> int:
     studies = check_config(load_config(files))
     n = sum(len(s.values) * len(s.omegas) for s in studies.values())
     print(f"{', '.join(map(str, files))}: valid; {len(studies)} studies, {n} values")
+    return 0
+
+
+def cmd_basin(args) -> int:
+    """A basin-of-attraction slice (cvbvs.pipeline.basins) to a NetCDF file."""
+    from .pipeline.basins import Basin, compute_basin
+    from .pipeline.dataset import write_netcdf
+
+    ds = compute_basin(Basin.from_json(args.job))
+    write_netcdf(ds, args.output)
     return 0
 
 
@@ -266,6 +291,15 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("configfile", nargs="*", help="config files, later ones win "
                        "(default: config/config.yaml)")
     check.set_defaults(func=cmd_check)
+
+    basin = sub.add_parser(
+        "basin", help="a basin-of-attraction slice at one point into a NetCDF file",
+        description="Run a point's several starts, then a grid of starts over two state "
+                    "coordinates, each classified by the attractor it reaches.")
+    basin.add_argument("--job", metavar="JSON", required=True,
+                       help="the slice as JSON (cvbvs.pipeline.basins.Basin.to_json)")
+    basin.add_argument("-o", "--output", required=True, help="the NetCDF file to write")
+    basin.set_defaults(func=cmd_basin)
 
     prof = sub.add_parser("profile", help="list, show or describe parameter profiles")
     prof.add_argument("action", choices=("list", "show", "fields"))

@@ -48,10 +48,10 @@ def _sweep(values, labels, components, scale):
     dofs = ["y1", "y2"]
     ds = xr.Dataset(
         {"motion_label": ("kbN", labels), "main_components": ("kbN", components),
-         "yb_midspan": (("kbN", "time"), scale * np.outer(np.ones(k.size), shape)),
+         "yb_midspan": (("kbN", "sample"), scale * np.outer(np.ones(k.size), shape)),
          "displacement_max": (("kbN", "dof"), scale * np.ones((k.size, 2))),
          "displacement_min": (("kbN", "dof"), -scale * np.ones((k.size, 2)))},
-        coords={"kbN": k, "dof": dofs, "time": t})
+        coords={"kbN": k, "dof": dofs, "sample": t})
     return ds
 
 

@@ -9,7 +9,8 @@ from typing import Any
 import numpy as np
 
 from .dataset import (PARAMETERS, STUDY_VARIABLES, VARIABLES, _attrs, _lyapunov_attributes,
-                      dof_names, lyapunov_variables, provenance, stop_reason_attributes)
+                      attractor_attributes, attractor_variables, dof_names, lyapunov_variables,
+                      provenance, stop_reason_attributes)
 
 
 def read_study_points(paths: list, study: dict[str, Any]) -> list:
@@ -126,6 +127,8 @@ def _data_variables(records, parameter: str, n_max: int, q_dense, growth, lyapun
         "displacement_max": ((parameter, "dof"), np.nanmax(q_dense, axis=1)),
         "lyapunov_log_growth": ((parameter, "lyapunov_period"), growth),
         **lyapunov,
+        # several starts per value (studies with `starts`): along `attractor`
+        **attractor_variables(parameter, [m for _, m in records], m_max),
         "lyapunov_per_tau": (parameter, lyapunov["lyapunov_per_period"][1]
                              * _per_value(records, "omega_tau") / (2 * np.pi)),
     }
@@ -160,6 +163,7 @@ def _describe(ds, parameter: str) -> None:
                               flag_meanings="ok unbounded")
     _lyapunov_attributes(ds)
     stop_reason_attributes(ds)
+    attractor_attributes(ds)
     # padded to the longest run (up to lyapunov_max_periods): mostly NaN, which compresses
     ds["lyapunov_log_growth"].encoding.update(zlib=True, complevel=4)
 

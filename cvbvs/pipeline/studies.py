@@ -75,6 +75,7 @@ class Point:
     options: dict = field(default_factory=dict, hash=False)  #: over the profile's options
     batch: str = ""  #: the batch job this point runs in ("" : a job of its own)
     continues: bool = False  #: starts from the final state of the point before it in its batch
+    starts: dict = field(default_factory=dict, hash=False)  #: several starts ({}: one)
 
     @property
     def omega_key(self) -> str:
@@ -82,7 +83,8 @@ class Point:
 
     def job(self) -> "PointJob":
         """Everything that determines this point's result (see :mod:`cvbvs.pipeline.jobs`)."""
-        return PointJob(self.profile, self.overrides, self.settings, self.options)
+        return PointJob(self.profile, self.overrides, self.settings, self.options,
+                        self.starts)
 
 
 @dataclass(frozen=True)
@@ -99,6 +101,8 @@ class Study:
     batch: int = 1  #: values per job
     continuation: str | None = None  #: "up" or "down": each value starts where the last ended
     map: bool = False  #: a 2-D regime map over omegas x values is drawn
+    #: several starts per value (cvbvs.pipeline.multistart; {}: the settings' start only)
+    starts: Mapping[str, Any] = field(default_factory=dict)
 
     @property
     def batched(self) -> bool:
@@ -117,7 +121,7 @@ class Study:
                   settings=dict(self.settings), profile=self.profile,
                   options=dict(self.options),
                   batch=f"b{i // size:04d}" if self.batched else "",
-                  continues=self.continuation is not None)
+                  continues=self.continuation is not None, starts=dict(self.starts))
             for w in omegas for i, v in enumerate(self.run_order())
         ]
 
@@ -134,7 +138,8 @@ class Study:
                 "values": list(self.values), "omegas": list(self.omegas),
                 "fixed": dict(self.fixed), "options": dict(self.options),
                 "settings": dict(self.settings), "description": self.description,
-                "batch": self.batch, "continuation": self.continuation, "map": self.map}
+                "batch": self.batch, "continuation": self.continuation, "map": self.map,
+                **({"starts": dict(self.starts)} if self.starts else {})}
 
 
 def batch_job(points: list[Point]) -> BatchJob:
@@ -279,7 +284,26 @@ def load_study(name: str, entry: Mapping[str, Any], global_settings: Mapping[str
                  omegas=tuple(omegas), fixed=fixed, settings=settings,
                  description=str(entry.get("description", "")), options=options,
                  batch=entry.get("batch", 1), continuation=continuation,
-                 map=bool(entry.get("map", False)))
+                 map=bool(entry.get("map", False)),
+                 starts=_starts(f"{here}.starts", entry.get("starts")))
+
+
+def _starts(here: str, spec) -> dict:
+    """A study's ``starts`` with its defaults ({} when absent: one start per value)."""
+    from .multistart import DEFAULT_STARTS
+
+    if spec is None:
+        return {}
+    if not isinstance(spec, Mapping):
+        raise ConfigError(f"{here}: expected a mapping {sorted(DEFAULT_STARTS)}, got {spec!r}")
+    for key, value in spec.items():
+        if key not in DEFAULT_STARTS:
+            raise ConfigError(f"{here}.{key}: unknown key (allowed: {sorted(DEFAULT_STARTS)})")
+        if type(value) is not type(DEFAULT_STARTS[key]) or (isinstance(value, int)
+                                                           and value < 0):
+            raise ConfigError(f"{here}.{key}: expected a "
+                               f"{type(DEFAULT_STARTS[key]).__name__} >= 0, got {value!r}")
+    return {**DEFAULT_STARTS, **spec}
 
 
 def continuation_pair(study: Study) -> tuple[Study, Study]:
