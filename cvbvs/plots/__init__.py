@@ -28,21 +28,6 @@ from .spectra import (amplitude_spectrum, spectra, spectrum_3d, spectrum_3d_omeg
                       spectrum_map, spectrum_map_omegas)
 from .style import label, save
 
-class _Package(__import__("types").ModuleType):
-    """Four functions share their module's name (bifurcation, convergence, envelope,
-    spectra).  Importing the submodule makes ``cvbvs.plots.<name>`` the module, after which
-    ``from cvbvs.plots import bifurcation`` would give the module, not the function (which
-    order of imports decided); the exported function wins."""
-
-    def __getattribute__(self, name):
-        value = super().__getattribute__(name)
-        if name in _MODULE_OF and isinstance(value, __import__("types").ModuleType):
-            return getattr(value, name)
-        return value
-
-
-__import__("sys").modules[__name__].__class__ = _Package
-
 
 __all__ = [
     "FIGURES", "PAPER_FIGURES", "amplitude_spectrum", "beam_displacement", "bifurcation",
