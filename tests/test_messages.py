@@ -259,7 +259,7 @@ def test_a_full_disk_is_named_for_a_per_value_file(tmp_path, monkeypatch):
     from cvbvs.pipeline.pointfile import write_point_npz
 
     result = simulate("literal", transient_periods=0, sampled_periods=1)
-    monkeypatch.setattr(np, "savez", _enospc)
+    monkeypatch.setattr(np, "savez_compressed", _enospc)  # per-value files are compressed
     with pytest.raises(OutputError, match="v.npz: no space left on device"):
         write_point_npz(result, tmp_path / "v.npz")
     assert list(tmp_path.iterdir()) == []
