@@ -101,7 +101,11 @@ def test_csv_markdown_and_comparison(tmp_path):
     assert [g["components"] for g in got] == ["f", "f, 2f"]
     assert got[1]["range_text"] == "10 < kbN ≤ 40"
     md = to_markdown(rows, "Table 2, omega 1.58")
-    assert md.startswith("### Table 2") and "| 1.58 | 3 ≤ kbN ≤ 10 | f |" in md
+    # cells, whatever the padding of the columns
+    md_rows = [[c.strip() for c in ln.strip("|").split("|")] for ln in md.splitlines()
+               if ln.startswith("|")]
+    assert md.startswith("### Table 2") and md_rows[2][:3] == ["1.58", "3 ≤ kbN ≤ 10", "f"]
+    assert set(md_rows[1][0]) <= {"-", ":"}  # the header rule
     cmp = comparison_markdown(rows, paper, 2)
     lines = [ln for ln in cmp.splitlines() if ln.startswith("| 1.58")]
     assert len(lines) == 2

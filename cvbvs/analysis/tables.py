@@ -120,18 +120,32 @@ def write_csv(rows: list[Range], path) -> Path:
     return path
 
 
+_UNESCAPED_PIPE = re.compile(r"(?<!\\)\|")
+_RULE = {"l": ":---", "r": "---:", "c": ":---:"}
+
+
 def _md_cell(s) -> str:
-    return str(s).replace("|", "\\|").replace("\n", " ")
+    """A cell as given, except that a literal pipe (which would split it) is escaped and a
+    newline becomes a space."""
+    return _UNESCAPED_PIPE.sub(r"\\|", str(s).replace("\n", " "))
+
+
+def markdown_table(headers, rows, align: str | None = None) -> str:
+    """The project's one Markdown (pipe) table writer -- the tables here and the book's
+    fragments (through :func:`cvbvs.report.fmt.table`): cells as given, unpadded (the book's
+    sources stay diffable), ``align`` one of l, r, c per column (default: left)."""
+    align = align or "l" * len(headers)
+    lines = ["| " + " | ".join(_md_cell(h) for h in headers) + " |",
+             "| " + " | ".join(_RULE[a] for a in align) + " |"]
+    lines += ["| " + " | ".join(_md_cell(x) for x in r) + " |" for r in rows]
+    return "\n".join(lines) + "\n"
 
 
 def to_markdown(rows: list[Range], title: str = "") -> str:
-    lines = [f"### {title}", ""] if title else []
-    lines += ["| ω | Range | Main frequency components | Motions (count) |",
-              "|---|---|---|---|"]
-    for r in rows:
-        lines.append(f"| {r.omega:g} | {_md_cell(r.range_text)} | {_md_cell(r.components)} | "
-                     f"{_md_cell(r.motions)} |")
-    return "\n".join(lines) + "\n"
+    head = f"### {title}\n\n" if title else ""
+    return head + markdown_table(
+        ["ω", "Range", "Main frequency components", "Motions (count)"],
+        [[f"{r.omega:g}", r.range_text, r.components, r.motions] for r in rows])
 
 
 # --- the paper's rows -------------------------------------------------------------------------
@@ -242,20 +256,18 @@ def comparison_markdown(rows: list[Range], paper: list[PaperRow], table: int) ->
     _, symbol, scale = TABLES[table]
     annotate_overlaps(rows, paper, scale)
     omegas = sorted({r.omega for r in rows} | {p.omega for p in paper})
-    lines = [f"### Table {table}: ours beside the paper's", "",
-             "| ω | Our range | Our components | Our motions | Paper rows overlapped | "
-             "Paper # | Paper range | Paper components | Conf. |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    table_rows = []
     for om in omegas:
         ours = [r for r in rows if abs(r.omega - om) < 1e-9]
         theirs = [p for p in paper if abs(p.omega - om) < 1e-9]
         for a, b in zip_longest(ours, theirs):
-            left = (f"{_md_cell(a.range_text)} | {_md_cell(a.components)} | "
-                    f"{_md_cell(a.motions)} | {a.paper_rows}" if a else " | | | ")
-            right = (f"{b.index} | {_md_cell(b.range_text)} | {_md_cell(b.components_text)} | "
-                     f"{b.confidence}" if b else " | | | ")
-            lines.append(f"| {om:g} | {left} | {right} |")
-    return "\n".join(lines) + "\n"
+            left = [a.range_text, a.components, a.motions, a.paper_rows] if a else [""] * 4
+            right = ([b.index, b.range_text, b.components_text, b.confidence] if b
+                     else [""] * 4)
+            table_rows.append([f"{om:g}", *left, *right])
+    return f"### Table {table}: ours beside the paper's\n\n" + markdown_table(
+        ["ω", "Our range", "Our components", "Our motions", "Paper rows overlapped",
+         "Paper #", "Paper range", "Paper components", "Conf."], table_rows)
 
 
 def write_table(analyses, table: int, outdir, *, paper_path=PAPER_TABLES,

@@ -64,7 +64,6 @@ def pct(part: float, whole: float) -> str:
     return f"{100.0 * part / whole:.0f} %"
 
 
-_PIPE = re.compile(r"(?<!\\)\|")
 _ESCAPE = re.compile(r"([\\`*_{}\[\]<>$|#])")
 
 
@@ -79,20 +78,11 @@ def cell(text: Any) -> str:
 
 def table(headers: Sequence[str], rows: Iterable[Sequence[Any]],
           align: str | None = None) -> str:
-    """A Markdown pipe table.  Cells are inserted as given (escape them with :func:`esc`)."""
-    rows = [list(r) for r in rows]
-    align = align or "l" * len(headers)
-    rule = {"l": ":---", "r": "---:", "c": ":---:"}
+    """A Markdown pipe table (:func:`cvbvs.analysis.tables.markdown_table`, the one writer).
+    Cells are inserted as given (escape them with :func:`esc`)."""
+    from ..analysis.tables import markdown_table
 
-    def c(x):  # a literal pipe inside a cell would split it
-        return _PIPE.sub(r"\\|", str(x).replace("\n", " "))
-
-    out = ["| " + " | ".join(c(h) for h in headers) + " |",
-           "| " + " | ".join(rule[a] for a in align) + " |"]
-    for r in rows:
-        out.append("| " + " | ".join(c(x) for x in r) + " |")
-    return "\n".join(out) + "\n"
-
+    return markdown_table(headers, rows, align)
 
 
 def slug(text: str) -> str:
