@@ -243,11 +243,16 @@ def compare_paper_values(trim: int | None = None, names: list | None = None) -> 
             done = list(pool.map(_study_omega, work))
         wall = time.perf_counter() - start
         cmp = compare_paper(where / "fixed", where / "settled")
+        disk = {stop: {stage: disk_mb(where / stop / stage) for stage in
+                       ("sims", "datasets", "analysed")} for stop in ("fixed", "settled")}
     n = sum(d["values"] for d in done)
     k = {stop: sum(d["kernel"][stop] for d in done) for stop in ("fixed", "settled")}
     print(f"compared {cmp['values']} values in {wall:.0f} s; stops of the settled run: "
           f"{cmp['stops']}")
-    print(f"RESULT values={n} kernel_ms_per_value={1e3 * k['settled'] / n:.1f} "
+    for stop, stages in disk.items():
+        print(f"disk {stop}: " + ", ".join(f"{k} {v:.1f} MB" for k, v in stages.items()))
+    print(f"RESULT values={n} disk_mb={sum(disk['settled'].values()):.1f} "
+          f"disk_fixed_mb={sum(disk['fixed'].values()):.1f} kernel_ms_per_value={1e3 * k['settled'] / n:.1f} "
           f"kernel_fixed_ms_per_value={1e3 * k['fixed'] / n:.1f} "
           f"kernel_speedup={k['fixed'] / k['settled']:.2f} "
           f"label_agreement={cmp['label_agreement']:.4f} "

@@ -103,7 +103,9 @@ def test_point_dataset_layout(tmp_path):
 
 def test_write_netcdf_leaves_no_partial_file(tmp_path):
     class Broken:
-        def to_netcdf(self, path, engine):
+        variables = {}
+
+        def to_netcdf(self, path, engine, **encoding):
             open(path, "w").write("half")
             raise KeyboardInterrupt
 
