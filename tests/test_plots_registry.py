@@ -70,7 +70,9 @@ def test_paper_figure(root, tmp_path):
     fig = paper_figure("fig09b_map", root)
     assert len(fig.axes) == 4
     fig = paper_figure("fig03", root)
-    assert len(fig.axes) == 4
+    # three responses, the measure against n, and the errors against the extrapolated limit
+    # (panel e; the sixth cell of the 3 x 2 grid is hidden), as tests/test_plots_convergence
+    assert len([ax for ax in fig.axes if ax.get_visible()]) == 5
 
 
 def test_command_line(root, tmp_path, capsys):
