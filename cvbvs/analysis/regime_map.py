@@ -46,6 +46,11 @@ def regime_map(datasets) -> "xarray.Dataset":
                                    "dof": ("dof", ordered[0]["dof"].values)})
     for v in keep:
         out[v].attrs.update(ordered[0][v].attrs)
+        if "ancillary_variables" in out[v].attrs:  # CF 3.4: name only variables the map has
+            kept = [a for a in out[v].attrs["ancillary_variables"].split() if a in out]
+            out[v].attrs["ancillary_variables"] = " ".join(kept)
+            if not kept:
+                del out[v].attrs["ancillary_variables"]
     out["amplitude"].attrs.update(long_name="peak-to-peak displacement / L over the dense "
                                             "record", units="1")
     out["omega"].attrs.update(long_name="excitation frequency omega (the profile's "
