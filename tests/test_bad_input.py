@@ -141,7 +141,7 @@ CASES = {
                            "studies.kbN.starts.colour: unknown key",
                            "allowed: ['random', 'seed', 'continuation', 'robustness']"),
     "basin-unknown-study": (_top(basins=[{"study": "kbM", "value": 1e11}]), None,
-                            "basins[0].study: unknown or not selected study 'kbM'",
+                            "basins[0].study: unknown study 'kbM'",
                             "one of ['convergence', 'dx', 'fp', 'kbN']"),
     "basin-study-without-starts": (_top(basins=[{"study": "kbN", "value": 1e11}]), None,
                                    "basins[0].study: study 'kbN' has no `starts`",

@@ -77,10 +77,14 @@ def test_the_rules_run_the_workflows_own_package():
 def test_the_paper_config_selects_exactly_the_papers_studies():
     from cvbvs.pipeline.config import check_config, load_config
 
-    studies = check_config(load_config([ROOT / "config" / "config.yaml",
-                                        ROOT / "config" / "paper.yaml"]))
+    from cvbvs.pipeline.basins import load_basins
+
+    config = load_config([ROOT / "config" / "config.yaml", ROOT / "config" / "paper.yaml"])
+    studies = check_config(config)
     assert sorted(studies) == sorted(["kbN", "mu", "fp", "dx", "convergence", "examples-kbN",
                                       "examples-mu", "examples-fp", "examples-dx"])
+    # the default config's basin belongs to a study `only` leaves out: it goes too, no error
+    assert config["basins"] and load_basins(config, studies) == []
     assert "--configfile config/paper.yaml" in (ROOT / "Makefile").read_text()
 
 

@@ -57,9 +57,11 @@ def load_basins(config: Mapping[str, Any], studies: Mapping[str, Any]) -> list[B
     for i, spec in enumerate(config.get("basins") or []):
         here = f"basins[{i}]"
         study = studies.get(spec["study"])
+        if study is None and spec["study"] in (config.get("studies") or {}):
+            continue  # a configured study that `only` leaves out: so is its basin
         if study is None:
-            raise ConfigError(f"{here}.study: unknown or not selected study {spec['study']!r} "
-                              f"(one of {sorted(studies)})")
+            raise ConfigError(f"{here}.study: unknown study {spec['study']!r} "
+                              f"(one of {sorted(config.get('studies') or {})})")
         if not study.starts:
             raise ConfigError(f"{here}.study: study {study.name!r} has no `starts` (the "
                               f"basin's attractors are its several starts)")

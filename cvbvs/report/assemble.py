@@ -28,7 +28,8 @@ from . import convergence_limit
 from . import multistability
 from . import dynamics as dyn
 from . import fragments as fr
-from .bookdata import BookData
+from ..pipeline import paths
+from .bookdata import BookData, in_results
 
 GENERATED = "_generated"
 #: Hand-written pages that belong to a chapter key and are dropped when it is absent.
@@ -98,13 +99,14 @@ def dynamics_fragments(data: BookData) -> dict[str, str]:
         summary = dyn.map_summary(dyn.load_map(path), data.params["studies"].get(name))
         summary["name"] = name
         summaries.append(summary)
-        drawn = (data.results / "figures" / "maps" / f"{name}.png").is_file()
+        drawn = in_results(data.results, paths.map_figure_stem(name) + ".png").is_file()
         maps.append(dyn.map_md(summary, name if drawn else None))
     conts = []
     for name in sorted({n.removesuffix("-up") for n in data.continuations if n.endswith("-up")}):
         up, down = data.continuations.get(f"{name}-up", {}), data.continuations.get(
             f"{name}-down", {})
-        drawn = (data.results / "figures" / "continuation" / f"{name}.png").is_file()
+        drawn = in_results(data.results,
+                           paths.continuation_figure_stem(name) + ".png").is_file()
         for i, w in enumerate(sorted(set(up) & set(down))):
             conts.append(dyn.continuation_md(name, up[w], down[w], drawn and i == 0))
     return {
@@ -199,7 +201,8 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
     # figures
     (out / "figures").mkdir(parents=True, exist_ok=True)
     for name in data.figures:
-        shutil.copy2(results / "figures" / f"{name}.png", out / "figures" / f"{name}.png")
+        shutil.copy2(in_results(results, paths.figure_stem(name) + ".png"),
+                     out / "figures" / f"{name}.png")
     for kind in ("maps", "continuation", "basins"):  # the figures of "Where the dynamics live"
         for png in sorted((results / "figures" / kind).glob("*.png")):
             (out / "figures" / kind).mkdir(parents=True, exist_ok=True)

@@ -21,6 +21,7 @@ import numpy as np
 from ..paper.claims import load_claims
 from ..paper.claims.studies import open_analysed, primaries, read_verdicts, variants
 from ..paper.vocabulary import CONVERGENCE_PARAMETER, COORDINATES, PAPER_STUDIES, is_example
+from ..pipeline import paths
 from ..pipeline.paths import format_number
 
 
@@ -58,6 +59,12 @@ class StudyData:
         return [w for w in self.record["omegas"] if w in self.datasets]
 
 
+def in_results(results: str | Path, path: str) -> Path:
+    """A file of :mod:`cvbvs.pipeline.paths` (which spells it under ``results/``) in the
+    results folder ``results`` -- the one home of the layout, wherever the folder is."""
+    return Path(results) / Path(path).relative_to(paths.RESULTS)
+
+
 class BookData:
     """Everything the book reports, read from a results folder.
 
@@ -68,7 +75,7 @@ class BookData:
     def __init__(self, results: str | Path, parameters: str | Path | None = None,
                  claims: str | Path | None = None):
         self.results = Path(results)
-        ppath = Path(parameters) if parameters else self.results / "book" / "parameters.json"
+        ppath = Path(parameters) if parameters else self._at(paths.BOOK_PARAMETERS)
         self.params = json.loads(ppath.read_text(encoding="utf-8"))
         self.studies: dict[str, StudyData] = {}
         self.missing: list[str] = []
@@ -82,10 +89,13 @@ class BookData:
         #: the claims' words (quote, note, how) and their verdicts, as the claims rule wrote them
         self.claims = load_claims()
         self.claims_by_id = {c["id"]: c for c in self.claims}
-        self._read_verdicts(Path(claims) if claims else self.results / "claims.json")
+        self._read_verdicts(Path(claims) if claims else self._at(paths.CLAIMS))
+
+    def _at(self, path: str) -> Path:
+        return in_results(self.results, path)
 
     def _analysed(self, name: str, omega: float) -> Path | None:
-        path = self.results / "analysed" / name / f"omega{format_number(omega)}.nc"
+        path = self._at(paths.analysed_file(name, format_number(omega)))
         if path.is_file():
             return path
         self.missing.append(str(path))
@@ -94,7 +104,7 @@ class BookData:
     def _load_studies(self) -> None:
         for name, rec in self.params["studies"].items():
             if rec.get("map"):
-                path = self.results / "maps" / f"{name}.nc"
+                path = self._at(paths.map_file(name))
                 if path.is_file():
                     self.maps[name] = path
                 else:
@@ -159,7 +169,7 @@ class BookData:
         for name, spec in PAPER_FIGURES.items():
             ok = all(s in self.studies and float(w) in self.studies[s].datasets
                      for s, w in spec["inputs"])
-            if ok and (self.results / "figures" / f"{name}.png").is_file():
+            if ok and self._at(paths.figure_stem(name) + ".png").is_file():
                 names.append(name)
         return names
 
@@ -191,8 +201,8 @@ class BookData:
             return {}
         n = info["table"]
         out = {}
-        for kind, fname in (("ours", f"table{n}.md"), ("comparison", f"table{n}-comparison.md")):
-            p = self.results / "tables" / fname
+        for kind, which in (("ours", "markdown"), ("comparison", "comparison")):
+            p = self._at(paths.table_file(n, which))
             if p.is_file():
                 out[kind] = p
         return out

@@ -18,7 +18,9 @@ import numpy as np
 
 from ..analysis.classify import MOTION_CODES
 from ..paper.vocabulary import period_label
+from ..pipeline import paths
 from ..pipeline.paths import format_number
+from .bookdata import in_results
 
 _NAMES = {v: k for k, v in MOTION_CODES.items()}
 #: values listed per study and omega at most (the counts cover them all)
@@ -59,7 +61,7 @@ def multistability_md(results: str | Path, studies: dict) -> str:
         if not rec.get("starts"):
             continue
         for w in rec.get("omegas", []):
-            path = results / "analysed" / name / f"omega{format_number(w)}.nc"
+            path = in_results(results, paths.analysed_file(name, format_number(w)))
             if not path.is_file():
                 continue
             import xarray as xr
