@@ -46,12 +46,8 @@ class PointJob:
     starts: dict = field(default_factory=dict)
 
     def to_json(self) -> str:
-        job = {"profile": self.profile, "overrides": self.overrides, "settings": self.settings}
-        if self.options:
-            job["options"] = self.options
-        if self.starts:
-            job["starts"] = self.starts
-        return json.dumps(job, sort_keys=True)
+        return _dump({"profile": self.profile, "overrides": self.overrides,
+                      "settings": self.settings}, self.options, self.starts)
 
     @classmethod
     def from_json(cls, text: str) -> "PointJob":
@@ -93,14 +89,10 @@ class BatchJob:
                    starts=first.starts)
 
     def to_json(self) -> str:
-        job = {"profile": self.profile, "settings": self.settings,
-               "continuation": self.continuation,
-               "points": [{"key": k, "overrides": ov} for k, ov in self.points]}
-        if self.options:
-            job["options"] = self.options
-        if self.starts:
-            job["starts"] = self.starts
-        return json.dumps(job, sort_keys=True)
+        return _dump({"profile": self.profile, "settings": self.settings,
+                      "continuation": self.continuation,
+                      "points": [{"key": k, "overrides": ov} for k, ov in self.points]},
+                     self.options, self.starts)
 
     @classmethod
     def from_json(cls, text: str) -> "BatchJob":
@@ -139,3 +131,11 @@ def _profile(name: str, options: dict):
 
     profile = load_profile(name)
     return profile.replace(options=options) if options else profile
+
+
+def _dump(job: dict, options: dict, starts: dict) -> str:
+    """A job's canonical JSON (sorted keys).  ``options`` and ``starts`` appear only when
+    set, so the JSON of every other job -- a rule's parameters, and with them what reruns --
+    stays as it was before they existed."""
+    extra = {k: v for k, v in (("options", options), ("starts", starts)) if v}
+    return json.dumps({**job, **extra}, sort_keys=True)
