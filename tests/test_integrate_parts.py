@@ -52,6 +52,17 @@ def test_ahead_of_time_kernel_gives_the_jit_result(tmp_path, monkeypatch):
         monkeypatch.setattr("cvbvs.solve.integrate.kernel", lambda fn=fn, name=name: (fn, name))
         results[name] = run(s, settings).poincare
     np.testing.assert_allclose(results["aot"], results["jit"], rtol=1e-12, atol=0)
+    # and the state-and-tangent-matrix kernel of shooting
+    from cvbvs.solve.kernels import integrate_variational as jit_variational
+    from cvbvs.solve.shooting import PeriodMap
+
+    z0 = run(s, settings).final_state
+    jacobians = {}
+    for name, fn in (("aot", module.integrate_variational), ("jit", jit_variational)):
+        monkeypatch.setattr("cvbvs.solve.integrate.variational_kernel",
+                            lambda fn=fn, name=name: (fn, name))
+        jacobians[name] = PeriodMap(s, steps_per_period=256)(z0, jacobian=True).jacobian
+    np.testing.assert_allclose(jacobians["aot"], jacobians["jit"], rtol=1e-12, atol=1e-300)
     # a build of other source is not served
     monkeypatch.setattr(aot, "module_name", lambda: "_cvbvs_kernels_000000000000")
     assert aot.load(tmp_path) is None

@@ -20,18 +20,25 @@ import os
 import sys
 from pathlib import Path
 
-#: Signature of the exported kernel (must match cvbvs.solve.kernels.integrate_steps).
+#: Signatures of the exported kernels (must match cvbvs.solve.kernels.integrate_steps).
 SIGNATURE = (
     "void(f8[::1], i8, i8, f8, f8, f8, i8, f8[:, :, ::1], f8[::1], f8[::1], f8[::1], f8[::1], "
     "f8[:, ::1], f8[:, ::1], i8, i8, f8[:, ::1], i8, i8, f8[:, ::1], f8, "
     "i8[::1], f8[::1], i8, i8, f8[::1])"
 )
+#: Signature of cvbvs.solve.kernels.integrate_variational (the tangent matrix, C order, last).
+VARIATIONAL_SIGNATURE = (
+    "void(f8[::1], i8, i8, f8, f8, f8, i8, f8[:, :, ::1], f8[::1], f8[::1], f8[::1], f8[::1], "
+    "f8[:, ::1], f8[:, ::1], i8, i8, f8[:, ::1], i8, i8, f8[:, ::1], f8, "
+    "i8[::1], f8[:, ::1])"
+)
 ENV_VAR = "CVBVS_AOT_DIR"
 
 
 def source_hash() -> str:
-    """Hash of the kernel source and of this file's signature (first 12 hex digits)."""
-    text = (Path(__file__).with_name("kernels.py").read_bytes() + SIGNATURE.encode())
+    """Hash of the kernel source and of this file's signatures (first 12 hex digits)."""
+    text = (Path(__file__).with_name("kernels.py").read_bytes() + SIGNATURE.encode()
+            + VARIATIONAL_SIGNATURE.encode())
     return hashlib.sha256(text).hexdigest()[:12]
 
 
@@ -78,6 +85,8 @@ def build(directory: str | os.PathLike) -> Path:
     cc.output_dir = str(directory)
     cc.verbose = False
     cc.export("integrate_steps", SIGNATURE)(kernels.integrate_steps.py_func)
+    cc.export("integrate_variational", VARIATIONAL_SIGNATURE)(
+        kernels.integrate_variational.py_func)
     cc.compile()
     found = [p for p in directory.iterdir() if p.name.startswith(module_name())]
     if not found:

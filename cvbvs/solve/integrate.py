@@ -76,6 +76,18 @@ def kernel():
     return integrate_steps, "jit"
 
 
+@functools.cache
+def variational_kernel():
+    """The state-and-tangent-matrix kernel (:func:`cvbvs.solve.kernels.integrate_variational`),
+    chosen as :func:`kernel` chooses: (function, "aot" or "jit")."""
+    module = aot.load()
+    if module is not None:
+        return module.integrate_variational, "aot"
+    from .kernels import integrate_variational
+
+    return integrate_variational, "jit"
+
+
 class SystemArrays(NamedTuple):
     """The system's non-linear and load arrays, as the kernel takes them."""
 
@@ -130,6 +142,16 @@ def advance(z: np.ndarray, step0: int, step1: int, stepper: "Stepper", tau0: flo
     kernel()[0](z, int(step0), int(step1), stepper.h, tau0, omega,
                 METHODS.index(stepper.method), stepper.lin, *arrays, *record, float(bound),
                 info, *tangent)
+
+
+def advance_variational(z: np.ndarray, step0: int, step1: int, stepper: "Stepper", tau0: float,
+                        omega: float, arrays: SystemArrays, record: Record,
+                        columns: np.ndarray, bound: float, info: np.ndarray) -> None:
+    """:func:`advance` with a (k, 2m) C-ordered matrix of tangent rows ``columns`` advanced in
+    place with the state, never renormalised (:func:`variational_kernel`)."""
+    variational_kernel()[0](z, int(step0), int(step1), stepper.h, tau0, omega,
+                            METHODS.index(stepper.method), stepper.lin, *arrays, *record,
+                            float(bound), info, columns)
 
 
 # --- set-up in numpy --------------------------------------------------------------------------

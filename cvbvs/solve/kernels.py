@@ -4,7 +4,10 @@ This module holds only numba code, so that it can be compiled two ways from one 
 just in time (``numba.njit(cache=True)``, the fallback) or ahead of time into a plain
 extension module (:mod:`cvbvs.solve.aot`), which a per-value pipeline job loads without importing
 numba at all.  :mod:`cvbvs.solve.integrate` chooses.  Keep the signatures here in step with
-:data:`cvbvs.solve.aot.SIGNATURE`.
+:data:`cvbvs.solve.aot.SIGNATURE` and :data:`~cvbvs.solve.aot.VARIATIONAL_SIGNATURE`.
+Two exported functions: :func:`integrate_steps` (the state, optionally one renormalised
+tangent: every run) and :func:`integrate_variational` (the state and a matrix of tangents:
+the monodromy matrix of shooting).
 
 The named steps of :func:`integrate_steps` (recording, an ETDRK4 step and its tangent, an RK4
 step and its tangent) are compiled with ``forceinline=True`` (LLVM's alwaysinline): as plain
@@ -353,6 +356,87 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
                         a, b, c, r0, r1, r2, r3, k1, k2, k3, k4)
             if advance_tangent:
                 _rk4_tangent(a, b, c, z, tangent, h, m, MiK, MiC, Mi, phi_b, veh, ce, cp,
+                             da, db, dc, d0, d1, d2, d3, t1, t2, t3, t4)
+            _rk4_update(z, h, k1, k2, k3, k4)
+        for i in range(m):
+            if not abs(z[i]) <= bound:  # also catches NaN
+                info[0] = STATUS_UNBOUNDED
+                info[1] = s + 1
+                return
+    info[1] = step1
+
+
+@njit(cache=True)
+def integrate_variational(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_static,
+                          f_dyn, veh, ce, cp, poincare_start, steps_per_period, poincare,
+                          dense_start, dense_stride, dense, bound, info, columns):
+    """:func:`integrate_steps` with a matrix of tangent vectors instead of one.
+
+    Each row of ``columns`` (k, 2m) is a perturbation advanced with the state, in the same
+    pass, by the exact derivative of the discrete map (the same stage routines as the single
+    tangent of :func:`integrate_steps`), never renormalised: started from the identity, the
+    rows end as the transposed Jacobian of the map from ``step0`` to ``step1`` (the monodromy
+    matrix over whole periods, :mod:`cvbvs.solve.shooting`).  A separate function, so that
+    the plain and single-tangent steps of :func:`integrate_steps` stay as they were.
+    """
+    N = z.shape[0]
+    m = N // 2
+    MiK = lin[LIN_MIK, :m, :m]
+    MiC = lin[LIN_MIC, :m, :m]
+    Mi = lin[LIN_MI, :m, :m]
+    E = lin[LIN_E]
+    E2 = lin[LIN_E2]
+    Q = lin[LIN_Q, :, :m]
+    F1 = lin[LIN_F1, :, :m]
+    F2 = lin[LIN_F2, :, :m]
+    F3 = lin[LIN_F3, :, :m]
+    info[0] = STATUS_OK
+    a = np.empty(N)
+    b = np.empty(N)
+    c = np.empty(N)
+    znew = np.empty(N)
+    w = np.empty(N)
+    dw = np.empty(N)
+    da = np.empty(N)
+    db = np.empty(N)
+    dc = np.empty(N)
+    dnew = np.empty(N)
+    r0 = np.empty(m)
+    r1 = np.empty(m)
+    r2 = np.empty(m)
+    r3 = np.empty(m)
+    d0 = np.empty(m)
+    d1 = np.empty(m)
+    d2 = np.empty(m)
+    d3 = np.empty(m)
+    k1 = np.empty(N)
+    k2 = np.empty(N)
+    k3 = np.empty(N)
+    k4 = np.empty(N)
+    t1 = np.empty(N)
+    t2 = np.empty(N)
+    t3 = np.empty(N)
+    t4 = np.empty(N)
+    for s in range(step0, step1 + 1):
+        _record(s, z, poincare_start, steps_per_period, poincare, dense_start, dense_stride,
+                dense)
+        if s == step1:
+            break
+        tau = tau0 + s * h
+        if method == 0:
+            _etdrk4_step(z, tau, h, m, omega, E, E2, Q, F1, F2, F3, phi_b, f_static,
+                         f_dyn, veh, ce, cp, w, a, b, c, r0, r1, r2, r3, znew)
+            for j in range(columns.shape[0]):
+                col = columns[j]
+                _etdrk4_tangent(z, a, b, c, col, m, E, E2, Q, F1, F2, F3, phi_b, veh,
+                                ce, cp, dw, da, db, dc, d0, d1, d2, d3, dnew)
+                col[:] = dnew
+            z[:] = znew
+        else:
+            _rk4_stages(z, tau, h, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, ce, cp,
+                        a, b, c, r0, r1, r2, r3, k1, k2, k3, k4)
+            for j in range(columns.shape[0]):
+                _rk4_tangent(a, b, c, z, columns[j], h, m, MiK, MiC, Mi, phi_b, veh, ce, cp,
                              da, db, dc, d0, d1, d2, d3, t1, t2, t3, t4)
             _rk4_update(z, h, k1, k2, k3, k4)
         for i in range(m):
