@@ -42,6 +42,12 @@ settings:
   stop: settled
   settle_rtol: 1.0e-10
   settle_min_periods: 10
+  # ... and jump to the orbit (cvbvs.solve.shooting): after settle_min_periods, Newton on the
+  # period-1 map with the monodromy matrix; a stable orbit the trajectory approaches is
+  # accepted, one cycle integrated from it fills the record, and lambda = log |mu_1| / k from
+  # its Floquet multipliers (stored) needs no interval.  Measured on the paper's values
+  # (benchmarks/pipeline.py --paper-values): the same labels, 11 periods instead of 40 - 110.
+  shooting: true
 
 studies:
   kbN:

@@ -73,3 +73,25 @@ def test_the_checker_finds_what_the_encoding_prevents(tmp_path, bad, complaint):
         ds["x"] = ds["x"].astype(np.int32)
     ds.to_netcdf(tmp_path / "bad.nc", encoding=encoding)
     assert any(complaint in p for p in cf_problems(tmp_path / "bad.nc"))
+
+
+def test_floquet_multipliers_of_a_shot_orbit_are_cf_in_point_and_study_files(tmp_path):
+    from cvbvs.pipeline.gather import study_dataset
+    from cvbvs.pipeline.pointfile import write_point_npz
+
+    result = simulate("literal", kbN=1.045475e12, omega=1.95, stop="settled", shooting=True,
+                      lyapunov=True, transient_periods=20, sampled_periods=20, dense_periods=4)
+    assert result.stop_reason == "shooting"
+    point = write_netcdf(point_dataset(result), tmp_path / "p.nc", step="cvbvs point")
+    study = {"name": "shot", "settings": result.settings.to_dict()}
+    ds = study_dataset([write_point_npz(result, tmp_path / "v.npz")], "kbN", study)
+    gathered = write_netcdf(ds, tmp_path / "d.nc", step="gathered")
+    for path in (point, gathered):
+        assert cf_problems(path) == []
+        with xr.open_dataset(path) as back:
+            mu = result.floquet_multipliers
+            modulus = back["floquet_multiplier_modulus"].values.reshape(-1)[:mu.size]
+            argument = back["floquet_multiplier_argument"].values.reshape(-1)[:mu.size]
+            np.testing.assert_array_equal(modulus * np.exp(1j * argument),
+                                          np.abs(mu) * np.exp(1j * np.angle(mu)))
+            assert back["floquet_multiplier_argument"].attrs["units"] == "radian"

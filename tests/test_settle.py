@@ -1,8 +1,10 @@
-"""Runs that stop when the motion has settled (``stop: settled``) against the fixed-length
-reference (``stop: fixed``) on the same values: the same motion label through the pipeline's
-own gather and analysis, Poincare samples within 1e-9 of each coordinate's range or within the
-fixed run's own period-to-period spread, and the fixed run bit for bit where the motion does
-not settle.  The benchmark (benchmarks/pipeline.py) checks every value of the paper's studies.
+"""Runs that stop when the motion has settled (``stop: settled``, with and without
+``shooting``) against the fixed-length reference (``stop: fixed``) on the same values: the
+same motion label through the pipeline's own gather and analysis, Poincare samples within 1e-9
+of each coordinate's range or within the fixed run's own period-to-period spread, and the
+fixed run bit for bit where the motion does not settle.  With shooting, lambda from the
+Floquet multipliers lies inside the fixed run's own confidence interval.  The benchmark
+(benchmarks/pipeline.py) checks every value of the paper's studies.
 """
 
 import numpy as np
@@ -11,7 +13,8 @@ import pytest
 from cvbvs.analysis.study import analyse_study
 from cvbvs.pipeline.gather import study_dataset
 from cvbvs.pipeline.pointfile import write_point_npz
-from cvbvs.solve.settle import cycle_differences, find_cycle, record_deviation
+from cvbvs.solve.settle import SHOOT_MAX_ITER, cycle_differences, find_cycle, record_deviation
+from cvbvs.solve.shooting import PeriodMap, shoot
 from cvbvs.solve.simulate import RunSettings, simulate
 
 PAPER = dict(transient_periods=200, sampled_periods=200, dense_per_period=16, dense_periods=120,
@@ -20,26 +23,32 @@ PAPER = dict(transient_periods=200, sampled_periods=200, dense_per_period=16, de
 #: otherwise take ~14 000 periods)
 DIAGNOSTIC = dict(PAPER, transient_periods=1500, lyapunov_max_periods=2000)
 LITERAL = dict(mu=5.3e-2, fp=3.1e-2, b=0.25, x0=0.5)
-#: (profile, overrides, settings, what the settled run must do)
+#: (profile, overrides, settings, what the settled run must do, ... with shooting)
 POINTS = {
     "literal-paper-fixed-values": ("literal", dict(LITERAL, kbN=1.045475e12, omega=1.95), PAPER,
-                                   "settled"),
-    "literal-softest-kbN": ("literal", dict(LITERAL, kbN=2.945e10, omega=1.58), PAPER, "settled"),
+                                   "settled", "shooting"),
+    "literal-softest-kbN": ("literal", dict(LITERAL, kbN=2.945e10, omega=1.58), PAPER, "settled",
+                            "shooting"),
     "literal-low-omega": ("literal", dict(LITERAL, kbN=1.045475e12, omega=1.07), PAPER,
-                          "settled"),
+                          "settled", "shooting"),
     # period-1, -2 and -3 attractors coexist here (REPRODUCTION-NOTES); from rest, period-2
+    # (shooting finds a stable period-1 orbit first, which the trajectory does not approach)
     "diagnostic-period-2": ("diagnostic", dict(kbN=1.55e12, fp=3.1e-2, b=0.25, x0=0.5,
-                                               omega=1.95), DIAGNOSTIC, "settled"),
+                                               omega=1.95), DIAGNOSTIC, "settled", "shooting"),
+    # its period-1 orbit is unstable
     "diagnostic-chaotic": ("diagnostic", dict(kbN=1.03075e12, fp=0.03167, b=0.25, x0=0.5,
-                                              omega=1.95), DIAGNOSTIC, "budget"),
+                                              omega=1.95), DIAGNOSTIC, "budget", "budget"),
 }
+#: the runs of each point: name -> the settings that differ
+MODES = {"fixed": dict(stop="fixed"), "settled": dict(stop="settled"),
+         "shooting": dict(stop="settled", shooting=True)}
 
 
 @pytest.fixture(scope="module")
 def runs():
-    return {name: {stop: simulate(profile, **kw, **settings, stop=stop)
-                   for stop in ("fixed", "settled")}
-            for name, (profile, kw, settings, _) in POINTS.items()}
+    return {name: {mode: simulate(profile, **kw, **settings, **extra)
+                   for mode, extra in MODES.items()}
+            for name, (profile, kw, settings, *_) in POINTS.items()}
 
 
 def _label(result, tmp_path, name):
@@ -50,10 +59,11 @@ def _label(result, tmp_path, name):
     return str(analyse_study(ds)["motion_label"].values[0]), ds
 
 
+@pytest.mark.parametrize("mode", ["settled", "shooting"])
 @pytest.mark.parametrize("name", list(POINTS))
-def test_settled_run_gives_the_fixed_runs_label_and_samples(runs, name, tmp_path):
-    fixed, settled = runs[name]["fixed"], runs[name]["settled"]
-    expected_stop = POINTS[name][3]
+def test_settled_run_gives_the_fixed_runs_label_and_samples(runs, name, mode, tmp_path):
+    fixed, settled = runs[name]["fixed"], runs[name][mode]
+    expected_stop = POINTS[name][3 if mode == "settled" else 4]
     assert settled.stop_reason == expected_stop
     label_fixed, _ = _label(fixed, tmp_path, f"{name}-fixed")
     label_settled, ds = _label(settled, tmp_path, f"{name}-settled")
@@ -65,16 +75,41 @@ def test_settled_run_gives_the_fixed_runs_label_and_samples(runs, name, tmp_path
     assert int(ds["periods_integrated"].values[0]) == settled.periods_integrated
     assert ds["stop_reason"].attrs["flag_meanings"].split()[int(ds["stop_reason"].values[0])] \
         == expected_stop
-    if expected_stop == "settled":
+    if expected_stop in ("settled", "shooting"):
         assert settled.periods_integrated < fixed.periods_integrated
         assert label_fixed == f"period-{settled.cycle_period}"
+    if expected_stop == "shooting":  # lambda exact, inside the fixed run's own interval
+        interval = fixed.lyapunov_interval
+        assert interval.low <= settled.lyapunov_per_period <= interval.high
+        assert float(ds["lyapunov_per_period"].values[0]) == settled.lyapunov_per_period
+        assert float(ds["lyapunov_ci_low"].values[0]) == settled.lyapunov_per_period
+        modulus = ds["floquet_multiplier_modulus"].values[0]
+        assert modulus[0] == pytest.approx(np.exp(settled.lyapunov_per_period
+                                                  * settled.cycle_period), rel=1e-12)
+        assert np.all(modulus[:settled.floquet_multipliers.size] < 1)
+    else:
+        assert np.all(np.isnan(ds["floquet_multiplier_modulus"].values))
 
 
-def test_a_run_that_does_not_settle_is_the_fixed_run_bit_for_bit(runs):
-    fixed, settled = runs["diagnostic-chaotic"]["fixed"], runs["diagnostic-chaotic"]["settled"]
+@pytest.mark.parametrize("mode", ["settled", "shooting"])
+def test_a_run_that_does_not_settle_is_the_fixed_run_bit_for_bit(runs, mode):
+    fixed, settled = runs["diagnostic-chaotic"]["fixed"], runs["diagnostic-chaotic"][mode]
     for name in ("poincare", "dense", "final_state", "log_growth", "poincare_time", "dense_time"):
         np.testing.assert_array_equal(getattr(settled, name), getattr(fixed, name), err_msg=name)
     assert settled.periods_integrated == fixed.periods_integrated
+    assert settled.floquet_multipliers.size == 0
+
+
+def test_the_unstable_orbit_shooting_finds_is_not_accepted(runs):
+    # what the settled run's first attempt sees: the state after settle_min_periods
+    profile, kw, settings, *_ = POINTS["diagnostic-chaotic"]
+    shot = runs["diagnostic-chaotic"]["shooting"]
+    start = simulate(profile, **kw, **dict(settings, transient_periods=0, dense_periods=None,
+                                           lyapunov_max_periods=None,
+                                           sampled_periods=shot.settings.settle_min_periods))
+    orbit = shoot(PeriodMap(start.system), start.final_state, 1, max_iter=SHOOT_MAX_ITER)
+    assert orbit.converged and not orbit.stable
+    assert shot.stop_reason == "budget" and shot.cycle_period == 0
 
 
 def test_the_settled_record_repeats_whole_cycles_in_phase_with_the_fixed_periods(runs):
@@ -119,6 +154,8 @@ def test_find_cycle_sees_a_contracting_period_3_cycle_and_not_a_random_sequence(
 
 def test_settled_is_an_explicit_setting_and_fixed_the_default():
     assert RunSettings().stop == "fixed"
+    with pytest.raises(ValueError, match=r"^settings\.shooting: must be true or false"):
+        RunSettings(shooting="yes")
     with pytest.raises(ValueError, match=r"^settings\.stop: must be one of"):
         RunSettings(stop="sometimes")
     with pytest.raises(ValueError, match=r"^settings\.settle_rtol"):

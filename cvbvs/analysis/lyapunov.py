@@ -120,10 +120,23 @@ def batch_means(values, confidence: float = CONFIDENCE) -> Interval:
     return Interval(mean, se, mean - half, mean + half, n, a, b, confidence)
 
 
-def summary(log_growth, rtol: float, atol: float) -> dict[str, Any]:
+def exact_interval(value: float) -> Interval:
+    """A known exponent as a degenerate interval [value, value] (stderr 0, no periods
+    averaged): lambda = log |mu_1| / k of a stable period-k orbit, from its Floquet
+    multipliers (cvbvs.solve.shooting), needs no sampling and meets any tolerance."""
+    return Interval(float(value), 0.0, float(value), float(value), 0, 0, 0)
+
+
+def summary(log_growth, rtol: float, atol: float, exact: float | None = None
+            ) -> dict[str, Any]:
     """What a point file and a study dataset record of one value's per-period log growths:
     the periods used, the estimate (their mean) with its stderr and interval, and whether the
-    tolerance was met (None: no estimate)."""
+    tolerance was met (None: no estimate).  ``exact``: a known exponent (finite), recorded
+    as :func:`exact_interval` instead (0 periods used: nothing was averaged)."""
+    if exact is not None and np.isfinite(exact):
+        iv = exact_interval(exact)
+        return {"periods": 0, "estimate": iv.estimate, "stderr": iv.stderr, "ci_low": iv.low,
+                "ci_high": iv.high, "confidence": iv.confidence, "tolerance_met": True}
     g = np.asarray(log_growth, dtype=float).reshape(-1)
     iv = batch_means(g)
     known = bool(np.isfinite(iv.estimate))

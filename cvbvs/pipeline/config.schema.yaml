@@ -107,6 +107,8 @@ $defs:
              description: "fixed: transient + sampled periods; settled: stop on an attracting cycle"}
       settle_rtol: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       settle_min_periods: {type: integer, minimum: 0}
+      shooting: {type: boolean,
+                 description: "settled only: jump to a stable periodic orbit by Newton on the period-k map (cvbvs.solve.shooting)"}
   study:
     type: object
     additionalProperties: false

@@ -124,11 +124,18 @@ def point_dataset(result) -> "xarray.Dataset":
         ds[name].attrs.update(_attrs(name))
     if result.settings.lyapunov:
         growth, lyap = lyapunov_variables("value", [result.log_growth],
-                                          result.settings.to_dict())
+                                          result.settings.to_dict(),
+                                          exact=[result.floquet_lyapunov])
         ds["lyapunov_log_growth"] = ("lyapunov_period", growth[0])
         for name, (_, values) in lyap.items():
             ds[name] = ((), values[0])
         _lyapunov_attributes(ds)
+    if result.floquet_multipliers.size:
+        rows = multiplier_rows([result.floquet_multipliers], result.floquet_multipliers.size)
+        for name, (_, values) in floquet_variables(("multiplier",), rows).items():
+            ds[name] = ("multiplier", values[0])
+        ds = ds.assign_coords(multiplier=("multiplier", np.arange(rows.shape[1])))
+        floquet_attributes(ds)
     ds.attrs.update(point_attributes(result))
     return ds
 
@@ -276,7 +283,9 @@ STUDY_VARIABLES: dict[str, tuple[str, str]] = {
                         "(Student t on the batch means)", "1"),
     "lyapunov_ci_high": ("upper bound of the confidence interval of lyapunov_per_period "
                          "(Student t on the batch means)", "1"),
-    "lyapunov_periods": ("forcing periods the Lyapunov estimate averages", "1"),
+    "lyapunov_periods": ("forcing periods the Lyapunov estimate averages (0: exact, log "
+                         "|mu_1| / k from the Floquet multipliers of an orbit accepted by "
+                         "shooting, its interval degenerate)", "1"),
     "lyapunov_tolerance_met": ("half-width of the Lyapunov interval within the settings' "
                                "lyapunov_rtol |lambda| or lyapunov_atol", "1"),
 }
@@ -295,10 +304,11 @@ PARAMETERS: dict[str, tuple[str, str]] = {
 }
 
 
-def lyapunov_variables(parameter: str, log_growths: list, settings: dict[str, Any]
-                       ) -> tuple[np.ndarray, dict]:
+def lyapunov_variables(parameter: str, log_growths: list, settings: dict[str, Any],
+                       exact: list | None = None) -> tuple[np.ndarray, dict]:
     """The log growths of every value, NaN-padded to the longest, and the per-value estimate,
-    interval, periods used and tolerance flag (:func:`cvbvs.analysis.lyapunov.summary`)."""
+    interval, periods used and tolerance flag (:func:`cvbvs.analysis.lyapunov.summary`;
+    ``exact``: per value, lambda from the Floquet multipliers of an accepted orbit, or NaN)."""
     from ..solve.simulate import RunSettings
 
     run = RunSettings(**settings)
@@ -307,7 +317,8 @@ def lyapunov_variables(parameter: str, log_growths: list, settings: dict[str, An
     rows = []
     for i, g in enumerate(log_growths):
         growth[i, :g.size] = g
-        rows.append(summary(g, run.lyapunov_rtol, run.lyapunov_atol))
+        rows.append(summary(g, run.lyapunov_rtol, run.lyapunov_atol,
+                            exact=None if exact is None else exact[i]))
     met = [-1 if r["tolerance_met"] is None else int(r["tolerance_met"]) for r in rows]
     column = {k: (parameter, np.array([r[k] for r in rows], dtype=float))
               for k in ("estimate", "stderr", "ci_low", "ci_high")}
@@ -319,6 +330,46 @@ def lyapunov_variables(parameter: str, log_growths: list, settings: dict[str, An
         "lyapunov_periods": (parameter, np.array([r["periods"] for r in rows], dtype=np.int32)),
         "lyapunov_tolerance_met": (parameter, np.array(met, dtype=np.int8)),
     }
+
+
+#: the Floquet multipliers of an orbit accepted by shooting (settings.shooting), along
+#: `multiplier` (NaN: no accepted orbit, or fewer multipliers than the dimension's size)
+FLOQUET_VARIABLES: dict[str, tuple[str, str]] = {
+    "floquet_multiplier_modulus": ("modulus of the Floquet multipliers of the accepted period-k "
+                                   "orbit (eigenvalues of the monodromy matrix of the discrete "
+                                   "period-k map), largest first", "1"),
+    "floquet_multiplier_argument": ("argument of the Floquet multipliers of the accepted "
+                                    "period-k orbit, in (-pi, pi]", "radian"),
+    "multiplier": ("index of the Floquet multiplier, by modulus, descending", "1"),
+}
+
+
+def multiplier_rows(multipliers: list, size: int) -> np.ndarray:
+    """Each value's complex multipliers NaN-padded to ``size`` (a row of NaN: none)."""
+    out = np.full((len(multipliers), size), np.nan + 0j)
+    for i, mu in enumerate(multipliers):
+        mu = np.asarray(mu, dtype=complex).reshape(-1)
+        out[i, :mu.size] = mu
+    return out
+
+
+def floquet_variables(dims: tuple, rows: np.ndarray) -> dict:
+    """The modulus and argument variables of :data:`FLOQUET_VARIABLES` (dims end in
+    ``multiplier``)."""
+    with np.errstate(invalid="ignore"):
+        return {"floquet_multiplier_modulus": (dims, np.abs(rows)),
+                "floquet_multiplier_argument": (dims, np.where(np.isnan(rows), np.nan,
+                                                               np.angle(rows)))}
+
+
+def floquet_attributes(ds) -> None:
+    """long_name, units and the pairing of the two variables."""
+    for name, (long_name, units) in FLOQUET_VARIABLES.items():
+        if name in ds.variables:
+            ds[name].attrs.update(long_name=long_name, units=units)
+    if "floquet_multiplier_modulus" in ds.variables:
+        ds["floquet_multiplier_modulus"].attrs["ancillary_variables"] = " ".join(
+            n for n in ("floquet_multiplier_argument", "settled_cycle_period") if n in ds)
 
 
 #: the variables of several starts per value (cvbvs.pipeline.multistart), along `attractor`

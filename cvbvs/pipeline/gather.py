@@ -9,8 +9,9 @@ from typing import Any
 import numpy as np
 
 from .dataset import (PARAMETERS, STUDY_VARIABLES, VARIABLES, _attrs, _lyapunov_attributes,
-                      attractor_attributes, attractor_variables, dof_names, lyapunov_variables,
-                      provenance, stop_reason_attributes)
+                      attractor_attributes, attractor_variables, dof_names, floquet_attributes,
+                      floquet_variables, lyapunov_variables, multiplier_rows, provenance,
+                      stop_reason_attributes)
 
 
 def read_study_points(paths: list, study: dict[str, Any]) -> list:
@@ -58,15 +59,27 @@ def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray
     n_max = max(meta["coefficients"]["n_modes"] for _, meta in records)
 
     q_dense = _stack(records, "dense", "q", n_max + 2)
+    multipliers = multiplier_rows([a["floquet_multipliers"] for a, _ in records],
+                                  2 * (n_max + 2))
     growth, lyapunov = lyapunov_variables(parameter, [a["log_growth"] for a, _ in records],
-                                          records[0][1]["settings"])
+                                          records[0][1]["settings"],
+                                          exact=[_floquet_lyapunov(a, m) for a, m in records])
     with np.errstate(all="ignore"):
-        ds = xr.Dataset(_data_variables(records, parameter, n_max, q_dense, growth, lyapunov),
-                        coords=_coordinates(records, parameter, np.array(values), n_max,
-                                            q_dense, growth))
+        ds = xr.Dataset({**_data_variables(records, parameter, n_max, q_dense, growth,
+                                           lyapunov),
+                         **floquet_variables((parameter, "multiplier"), multipliers)},
+                        coords={**_coordinates(records, parameter, np.array(values), n_max,
+                                               q_dense, growth),
+                                "multiplier": ("multiplier", np.arange(multipliers.shape[1]))})
     _describe(ds, parameter)
     ds.attrs.update(_global_attributes(records, parameter, study))
     return ds
+
+
+def _floquet_lyapunov(arrays, meta) -> float:
+    """lambda = log |mu_1| / k of a value's accepted orbit (NaN: none)."""
+    mu, k = arrays["floquet_multipliers"], meta["cycle_period"]
+    return float(np.log(np.abs(mu[0])) / k) if mu.size and k else float("nan")
 
 
 def _stack(records, name: str, split: str, m_max: int) -> np.ndarray:
@@ -164,6 +177,7 @@ def _describe(ds, parameter: str) -> None:
     _lyapunov_attributes(ds)
     stop_reason_attributes(ds)
     attractor_attributes(ds)
+    floquet_attributes(ds)
     # padded to the longest run (up to lyapunov_max_periods): mostly NaN, which compresses
     ds["lyapunov_log_growth"].encoding.update(zlib=True, complevel=4)
 

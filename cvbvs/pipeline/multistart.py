@@ -150,7 +150,8 @@ def describe(system: System, settings: RunSettings, att: Attractor, share: float
         poincare = res.poincare
         interval = None
         if settings.lyapunov and res.status == "ok":
-            s = summary(res.log_growth, settings.lyapunov_rtol, settings.lyapunov_atol)
+            s = summary(res.log_growth, settings.lyapunov_rtol, settings.lyapunov_atol,
+                        exact=res.floquet_lyapunov)
             lam = {"lyapunov_per_period": s["estimate"], "lyapunov_ci_low": s["ci_low"],
                    "lyapunov_ci_high": s["ci_high"]}
             interval = (s["ci_low"], s["ci_high"])

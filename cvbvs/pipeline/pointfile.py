@@ -16,7 +16,8 @@ from .dataset import run_length
 from .output import atomic_write
 from .paths import regenerate_command
 
-POINT_ARRAYS = ("poincare", "dense", "poincare_time", "dense_time", "q_static", "log_growth")
+POINT_ARRAYS = ("poincare", "dense", "poincare_time", "dense_time", "q_static", "log_growth",
+                "floquet_multipliers")
 
 
 def write_point_npz(result, path: str | os.PathLike, job: str = "", found=None) -> Path:
@@ -43,7 +44,8 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "", found=None) 
         from ..analysis.lyapunov import summary
 
         meta["lyapunov"] = summary(result.log_growth, result.settings.lyapunov_rtol,
-                                   result.settings.lyapunov_atol)
+                                   result.settings.lyapunov_atol,
+                                   exact=result.floquet_lyapunov)
     if found is not None:
         meta["attractors"] = found.records
         meta["starts"] = {"names": found.names, "reached": found.outcome.reached.tolist(),
@@ -52,6 +54,7 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "", found=None) 
     arrays = dict(poincare=result.poincare, dense=result.dense,
                   poincare_time=result.poincare_time, dense_time=result.dense_time,
                   q_static=static_equilibrium(result.system), log_growth=result.log_growth,
+                  floquet_multipliers=np.asarray(result.floquet_multipliers, dtype=complex),
                   meta=np.array(json.dumps(meta)))
 
     def write(tmp: Path) -> None:

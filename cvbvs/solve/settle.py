@@ -23,6 +23,30 @@ fixed-length periods, so a spectrum of the record sees an exactly periodic signa
 Motion that does not settle keeps the full budget and gives the fixed-length run's record bit
 for bit: the samples are the same kernel steps, and if the run has not stopped by the end of
 the transient the tangent is restarted there, as the fixed-length run starts it.
+
+With ``settings.shooting`` the run also jumps to the orbit (:mod:`cvbvs.solve.shooting`) where
+decay is slow or lambda's interval would take long to meet its tolerance: at
+settle_min_periods it tries Newton on the period-1 map (and on the period-2 map if the
+period-1 orbit has a multiplier below -1, a flip), and at a test whose cycle k is found but
+not yet accepted, on the period-k map (each k once per kind of attempt).  The orbit is
+accepted only when
+
+* Newton converged (residual and correction within :func:`tolerance` at settle_rtol),
+* every Floquet multiplier lies inside the unit circle, and
+* the integrated trajectory contracts towards it: its last sample lies within the tolerance
+  of the orbit, or the distance of its samples of the orbit's phase falls in each of the
+  last :data:`CONTRACTION_CYCLES` cycles by at least half the linearised rate, to at most
+  (1 + |mu_1|^k) / 2 of the cycle before, measured in the orbit's Floquet coordinates (the
+  eigenvectors of the monodromy matrix, where the linearised map shrinks every coordinate,
+  the whole distance by |mu_1|^k or more per cycle; the plain distance of a lightly damped
+  complex pair oscillates).  A stable orbit that the trajectory does not yet approach so is
+  tested again at every later test, without a new Newton search (the trajectory may still
+  be in its non-linear transient).
+
+Then one whole cycle is integrated from the orbit's state (the run's own steps: the record is
+never made of samples that were not integrated), the record repeats it as above, the run's
+reason is "shooting", and lambda is log |mu_1| / k, exact (no interval to meet).  An orbit not
+accepted changes nothing: the run goes on from the state it had, bit for bit.
 """
 
 from __future__ import annotations
@@ -43,6 +67,12 @@ ATTRACTION = 100.0  #: contraction of the cycle differences that counts as attra
 #: 4e-11 of the largest velocity range from period to period (2e-7 of the range of the
 #: smallest velocity coordinate, which no tolerance relative to its own range could meet)
 NOISE_FLOOR = 1e-9
+#: cycles over which the distance to a shot orbit must fall (see the module docstring)
+CONTRACTION_CYCLES = 3
+#: Newton steps of one shooting attempt inside a settled run: from the state after a short
+#: transient a period-1 orbit converges in 0 - 5 (measured on the paper's values); more
+#: would mostly be spent on motion that has no stable orbit there
+SHOOT_MAX_ITER = 8
 
 
 def initial_tangent(n: int) -> np.ndarray:
@@ -60,13 +90,14 @@ class Settled:
     last_step: int  #: last step reached
     periods: int  #: periods integrated
     cycle: int  #: period k of the settled cycle (0: none)
-    reason: str  #: "settled", "budget" or "unbounded"
+    reason: str  #: "settled", "shooting", "budget" or "unbounded"
     poincare: np.ndarray  #: (periods budget, 2m) one sample per period from period 0
     dense: np.ndarray  #: (periods budget * dense_per_period, 2m)
     tangent: np.ndarray
     log_growth: np.ndarray  #: the tangent's log growths so far (a buffer, see ``n_growth``)
     n_growth: int  #: log growths written
     tangent_start: int  #: period the tangent started at
+    orbit: object = None  #: the accepted :class:`~cvbvs.solve.shooting.Orbit` ("shooting")
 
 
 def tolerance(dense: np.ndarray, rtol: float) -> np.ndarray:
@@ -133,11 +164,15 @@ def run_until_settled(z, system, settings, stepper, arrays, tau0) -> Settled:
     log_growth = np.full(n_buffer, np.nan)
     info = np.zeros(2, dtype=np.int64)
     first_seen: dict[int, float] = {}
+    shooter = _Shooter(system, settings, stepper, tau0, poincare, dense) \
+        if settings.shooting else None
     period = 0
     while period < budget:
         stop_at = min(budget, max(period + CHUNK_PERIODS, start + CHUNK_PERIODS))
         if settings.lyapunov and start < n_trans and period < n_trans <= stop_at:
             stop_at = n_trans  # restart the tangent exactly where the fixed-length run starts
+        if shooter is not None and period < start:
+            stop_at = min(stop_at, start)  # the first shot: after the short transient
         advance(z, period * spp, stop_at * spp, stepper, tau0, system.omega_tau, arrays,
                 Record(0, spp, poincare, 0, dstride, dense),
                 Tangent(tangent, start * spp, spp, log_growth), settings.bound, info)
@@ -145,6 +180,10 @@ def run_until_settled(z, system, settings, stepper, arrays, tau0) -> Settled:
         if info[0] != STATUS_OK:
             return Settled(int(info[0]), int(info[1]), period, 0, "unbounded", poincare,
                            dense, tangent, log_growth, max(0, period - start), start)
+        if shooter is not None and period == start:
+            orbit = shooter.first(z, period)
+            if orbit is not None:
+                return shooter.settled(orbit, z, period, tangent, log_growth, start)
         if period >= start + CHUNK_PERIODS:
             n_growth = period - start
             if settings.lyapunov:
@@ -161,6 +200,10 @@ def run_until_settled(z, system, settings, stepper, arrays, tau0) -> Settled:
             if cycle and (attracts or contracted) and precise:
                 return Settled(STATUS_OK, int(info[1]), period, cycle, "settled", poincare,
                                dense, tangent, log_growth, n_growth, start)
+            if shooter is not None:
+                orbit = shooter.at_test(z, period, cycle)
+                if orbit is not None:
+                    return shooter.settled(orbit, z, period, tangent, log_growth, start)
         if settings.lyapunov and period == n_trans and start < n_trans:
             # not settled by the end of the transient: from here on the run is the fixed one
             tangent[:] = initial_tangent(z.size)
@@ -168,6 +211,114 @@ def run_until_settled(z, system, settings, stepper, arrays, tau0) -> Settled:
             start = n_trans
     return Settled(STATUS_OK, int(info[1]), period, 0, "budget", poincare, dense, tangent,
                    log_growth, period - start, start)
+
+
+class _Shooter:
+    """The shooting attempts of one settled run (module docstring): which were made, and the
+    acceptance test of an orbit against the run's integrated samples."""
+
+    def __init__(self, system, settings, stepper, tau0, poincare, dense):
+        from .shooting import PeriodMap
+
+        self.map = PeriodMap.for_run(system, settings, stepper)
+        self.settings = settings
+        self.poincare, self.dense = poincare, dense
+        self.tried: set[int] = set()  #: k of the cycle-test attempts made
+        #: stable orbits found but not yet approached: checked again at every test (the
+        #: trajectory may still be in its non-linear transient), no new Newton needed
+        self.pending: list = []
+
+    def first(self, z, period):
+        """The attempt after the short transient: k = 1, and 2 after a flip of the first."""
+        orbit, found = self._attempt(z, period, 1)
+        if orbit is None and found is not None and found.converged and found.multipliers.size \
+                and found.multipliers[0].real < -1 and abs(found.multipliers[0].imag) == 0:
+            orbit, _ = self._attempt(z, period, 2)
+        return orbit
+
+    def at_test(self, z, period, k):
+        """At a test of the cycles: an orbit found before that the trajectory now approaches,
+        else the attempt at the cycle k the test found (once per k; k = 0: none)."""
+        for orbit in self.pending:
+            if self._fits(orbit, period) and self._contracting(orbit, z, period):
+                return orbit
+        if not k or k in self.tried:
+            return None
+        self.tried.add(k)
+        return self._attempt(z, period, k)[0]
+
+    def _fits(self, orbit, period) -> bool:
+        """Are there samples to test ``orbit`` against, and room for its cycle?"""
+        k = orbit.periods
+        return CONTRACTION_CYCLES * k <= period and period + k <= self.poincare.shape[0]
+
+    def _attempt(self, z, period, k):
+        """(the accepted orbit or None, the orbit Newton found or None)."""
+        from .shooting import shoot
+
+        if not CONTRACTION_CYCLES * k <= period <= self.poincare.shape[0] - k:
+            return None, None
+        orbit = shoot(self.map, z, k, tol=self.settings.settle_rtol,
+                      max_iter=SHOOT_MAX_ITER, start_period=period)
+        if not (orbit.converged and orbit.stable):
+            return None, orbit
+        orbit = self._least_period(orbit, period)
+        if not self._contracting(orbit, z, period):
+            self.pending.append(orbit)
+            return None, orbit
+        return orbit, orbit
+
+    def _least_period(self, orbit, period):
+        """The orbit at its least period: a fixed point of P^k is one of P^d for the smallest
+        divisor d of k whose points repeat within the tolerance (a period-2 orbit solves the
+        period-10 map the cycle test may suggest first); then shot again at d (from a state
+        already on it, so one Jacobian of d periods: its own multipliers)."""
+        from .shooting import shoot
+
+        k = orbit.periods
+        if k == 1:
+            return orbit
+        points = self.map(orbit.state, k, dense_per_period=1, start_period=period).dense
+        for d in range(1, k):
+            if k % d == 0 and np.max(np.abs(points[d] - points[0]) / orbit.scale) <= 1:
+                again = shoot(self.map, orbit.state, d, tol=self.settings.settle_rtol,
+                              max_iter=SHOOT_MAX_ITER, start_period=period)
+                return again if again.converged and again.stable else orbit
+        return orbit
+
+    def _contracting(self, orbit, z, period) -> bool:
+        """Does the run's trajectory approach ``orbit`` (module docstring)?"""
+        k, scale = orbit.periods, orbit.scale
+        offsets = [(self.poincare[period - c * k] if c else z) - orbit.state
+                   for c in range(CONTRACTION_CYCLES + 1)]  # latest first
+        scaled = np.array(offsets) / scale
+        if np.max(np.abs(scaled[0])) <= 1:
+            return True
+        _, vectors = np.linalg.eig(orbit.monodromy * (1 / scale)[:, None] * scale[None, :])
+        try:
+            floquet = np.linalg.solve(vectors, scaled.T.astype(complex))
+        except np.linalg.LinAlgError:
+            return False
+        distance = np.linalg.norm(floquet, axis=0)
+        # linearised, each cycle shrinks it by at most |mu_1|^k: ask for half that decay
+        allowed = 0.5 * (1 + np.abs(orbit.multipliers[0]) ** k)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratios = distance[:-1] / distance[1:]
+        return bool(np.all(np.isfinite(ratios)) and np.all(ratios <= allowed))
+
+    def settled(self, orbit, z, period, tangent, log_growth, start) -> Settled:
+        """One cycle integrated from the orbit into the run's record, and the run's end."""
+        k, spp = orbit.periods, self.map.steps_per_period
+        dpp = self.settings.dense_per_period
+        z[:] = orbit.state
+        info = np.zeros(2, dtype=np.int64)
+        advance(z, period * spp, (period + k) * spp, self.map.stepper, self.map.tau0,
+                self.map.system.omega_tau, self.map.arrays,
+                Record(0, spp, self.poincare, 0, spp // dpp, self.dense), Tangent.none(),
+                self.settings.bound, info)
+        return Settled(int(info[0]), int(info[1]), period + k, k, "shooting", self.poincare,
+                       self.dense, tangent, log_growth, max(0, period - start), start,
+                       orbit=orbit)
 
 
 def repeat_cycle(settled: Settled, settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

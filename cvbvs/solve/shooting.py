@@ -59,10 +59,15 @@ class PeriodMap:
     """
 
     def __init__(self, system, *, steps_per_period: int = 512, method: str = "etdrk4",
-                 poincare_phase: float = 0.0, bound: float = 1.0):
-        problem = steps_problem(system, method, steps_per_period)
-        if problem:
-            raise ProfileError(f"settings.steps_per_period: {problem}")
+                 poincare_phase: float = 0.0, bound: float = 1.0,
+                 stepper: Stepper | None = None):
+        """``stepper``: the run's own, already checked (:func:`cvbvs.solve.simulate.run`);
+        else it is built here and a linearly unstable step is refused."""
+        if stepper is None:
+            problem = steps_problem(system, method, steps_per_period)
+            if problem:
+                raise ProfileError(f"settings.steps_per_period: {problem}")
+            stepper = Stepper.build(system, system.period / steps_per_period, method)
         self.system = system
         self.steps_per_period = int(steps_per_period)
         self.method = method
@@ -70,16 +75,17 @@ class PeriodMap:
         self.period = float(system.period)
         self.dim = 2 * system.m
         self.tau0 = poincare_phase * self.period
-        self.stepper = Stepper.build(system, self.period / steps_per_period, method)
+        self.stepper = stepper
         self.arrays = kernel_arguments(system)
         self.periods_integrated = 0  #: cost so far: periods of state integration
         self.tangent_periods = 0  #: ... and of tangent columns (dim per Jacobian period)
 
     @classmethod
-    def for_run(cls, system, settings) -> "PeriodMap":
+    def for_run(cls, system, settings, stepper: Stepper | None = None) -> "PeriodMap":
         """The map of a run with these :class:`~cvbvs.solve.simulate.RunSettings`."""
         return cls(system, steps_per_period=settings.steps_per_period, method=settings.method,
-                   poincare_phase=settings.poincare_phase, bound=settings.bound)
+                   poincare_phase=settings.poincare_phase, bound=settings.bound,
+                   stepper=stepper)
 
     def __call__(self, z, periods: int = 1, *, jacobian: bool = False,
                  dense_per_period: int = 0, start_period: int = 0) -> MapValue:

@@ -26,9 +26,11 @@ from .stability import MIN_STEPS_PER_PERIOD, steps_problem
 #: (benchmarks/integrators.py): see the module docstring of cvbvs.solve.integrate.
 DEFAULT_STEPS_PER_PERIOD = 512
 STOP_MODES = ("fixed", "settled")
-#: why a run stopped: the fixed length, a settled cycle, the budget of a run that did not
-#: settle, or an unbounded motion
-STOP_REASONS = ("fixed", "settled", "budget", "unbounded")
+#: why a run stopped: the fixed length, a settled cycle, a stable orbit found by shooting
+#: (settings.shooting), the budget of a run that did not settle, or an unbounded motion.
+#: The one home of the reasons: a dataset's stop_reason codes are indices into this tuple
+#: (append new reasons at the end, so that the codes of earlier files keep their meaning)
+STOP_REASONS = ("fixed", "settled", "budget", "unbounded", "shooting")
 
 
 @dataclass(frozen=True)
@@ -63,6 +65,11 @@ class RunSettings:
     stop: str = "fixed"
     settle_rtol: float = 1e-10
     settle_min_periods: int = 10
+    #: stop == "settled" only: after settle_min_periods (and at a cycle the test finds), jump
+    #: to the orbit by Newton's method on the period-k map with the monodromy matrix
+    #: (cvbvs.solve.shooting), accepted only if stable and approached by the trajectory; its
+    #: Floquet multipliers are stored and give lambda exactly (cvbvs.solve.settle)
+    shooting: bool = False
 
     def __post_init__(self):
         def bad(name, why):
@@ -109,6 +116,8 @@ class RunSettings:
         v = self.settle_min_periods
         if isinstance(v, bool) or not isinstance(v, int) or v < 0:
             bad("settle_min_periods", "must be an integer >= 0")
+        if not isinstance(self.shooting, bool):
+            bad("shooting", "must be true or false")
         v = self.lyapunov_max_periods
         if v is not None and (isinstance(v, bool) or not isinstance(v, int)
                               or v < self.sampled_periods):
@@ -171,18 +180,35 @@ class Result:
     periods_integrated: int = 0
     stop_reason: str = "fixed"  #: one of STOP_REASONS
     cycle_period: int = 0  #: k of the settled period-k cycle the record repeats (0: none)
+    #: Floquet multipliers of the orbit a "shooting" stop accepted (complex, by modulus,
+    #: descending; empty otherwise): the eigenvalues of the discrete map's monodromy matrix
+    floquet_multipliers: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
+
+    @property
+    def floquet_lyapunov(self) -> float:
+        """lambda per forcing period of an accepted orbit, log |mu_1| / k (NaN: none)."""
+        mu = self.floquet_multipliers
+        if not mu.size or not self.cycle_period:
+            return float("nan")
+        return float(np.log(np.abs(mu[0])) / self.cycle_period)
 
     @property
     def lyapunov_per_period(self) -> float:
-        """Largest Lyapunov exponent per forcing period (NaN unless settings.lyapunov)."""
+        """Largest Lyapunov exponent per forcing period (NaN unless settings.lyapunov): the
+        mean log growth, or exactly log |mu_1| / k of an orbit accepted by shooting."""
+        if self.settings.lyapunov and self.floquet_multipliers.size:
+            return self.floquet_lyapunov
         g = self.log_growth
         return float(np.mean(g)) if g.size and np.isfinite(g).all() else float("nan")
 
     @property
     def lyapunov_interval(self):
-        """The batch-means :class:`~cvbvs.analysis.lyapunov.Interval` of lambda per period."""
-        from ..analysis.lyapunov import batch_means
+        """The batch-means :class:`~cvbvs.analysis.lyapunov.Interval` of lambda per period
+        (degenerate, [lambda, lambda], for an orbit accepted by shooting)."""
+        from ..analysis.lyapunov import batch_means, exact_interval
 
+        if self.settings.lyapunov and self.floquet_multipliers.size:
+            return exact_interval(self.floquet_lyapunov)
         return batch_means(self.log_growth)
 
     @property
@@ -291,6 +317,8 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
         if settings.lyapunov and status != STATUS_OK:  # as the fixed-length run leaves it
             log_growth = settled.log_growth[:n_samp].copy() \
                 if settled.tangent_start == n_trans else np.full(n_samp, np.nan)
+        multipliers = settled.orbit.multipliers if settled.orbit is not None \
+            and status == STATUS_OK else np.zeros(0, complex)
         if cycle:
             poincare, dense, final_state = repeat_cycle(settled, settings)
         else:
@@ -311,6 +339,7 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
         status, last_step, log_growth, final_state, t_start = _run_fixed(
             z, system, settings, stepper, arrays, tau0, total, record, progress)
         reason, cycle = ("fixed" if status == STATUS_OK else "unbounded"), 0
+        multipliers = np.zeros(0, complex)
         periods = n_trans + n_samp + max(0, log_growth.size - n_samp)
     if status != STATUS_OK:
         reason, periods = "unbounded", int(np.ceil(last_step / spp))
@@ -325,7 +354,7 @@ def run(system: System, settings: RunSettings, *, profile: Profile | None = None
         poincare=poincare, dense=dense, poincare_time=poincare_time, dense_time=dense_time,
         final_state=final_state, wall_time=wall, steps=int(last_step), overrides=dict(overrides or {}),
         log_growth=log_growth, periods_integrated=int(periods), stop_reason=reason,
-        cycle_period=int(cycle),
+        cycle_period=int(cycle), floquet_multipliers=multipliers,
     )
 
 
