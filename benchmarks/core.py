@@ -48,17 +48,29 @@ cost against the number of modes.
     n = 32, about 10 s there and 16 times that at 64).  As sanity checks: the change of the
     Poincare samples when the step is halved, and the oscillation range of y1.
 
+(s) Shooting (cvbvs.solve.shooting): on the literal profile (omega = 1.95) and the diagnostic
+    profile at n = 2, interleaved rounds of one forcing period of the plain map, of the map
+    with one renormalised tangent (a settled run's Lyapunov path), and of the map with its
+    whole Jacobian (2m tangent columns: the monodromy), and one Newton iteration as shoot
+    makes it (the Jacobian period with its dense record for the tolerance, the linear solve,
+    the eigenvalues), minimum of the rounds.  Printed: microseconds per step of each, and a
+    Newton iteration in ms and in plain periods' worth.  With ``--against REV`` the tangent
+    period is also timed with REV's kernel (the single-tangent path must not have slowed).
+
     python benchmarks/core.py            # full (~4-5 min on the shared 2-core machine)
     python benchmarks/core.py --quick    # smoke run (< 1 min)
     python benchmarks/core.py --only c   # one part (a or c)
     python benchmarks/core.py --only a --against REV   # step cost against REV's kernel
+    python benchmarks/core.py --only s --against REV   # shooting; tangent step against REV
 
 Last line: ``RESULT us_per_step=<x> speedup_vs_scipy=<y> ...`` with x the etdrk4 microseconds
 per step at n = 2 (minimum over repeats) and y the smallest speedup over the two profiles and
 the two vector fields (System.rhs, numba copy), i.e. against the strongest scipy baseline
 found; part (c) adds us_per_step_n64, setup_s_n64 (quadrature) and, at the largest n the
 tensor was run, the ratios tensor / quadrature of the step time and of the set-up, and the
-same step ratio at n = 2 (the paper's studies).
+same step ratio at n = 2 (the paper's studies); part (s) adds newton_ms_literal,
+newton_periods_literal (a Newton iteration in plain periods' worth) and jacobian_over_plain
+(per step), and with --against tangent_step_over_REV.
 """
 
 from __future__ import annotations
@@ -773,10 +785,102 @@ def part_c(quick: bool, struct: dict) -> dict:
     return out
 
 
+# =========================================================================================
+# (s) shooting: a Newton iteration on the period-1 map, with the monodromy matrix
+# =========================================================================================
+
+
+def part_s(quick: bool, against: str | None = None) -> dict:
+    import numpy.linalg as la
+
+    from cvbvs.solve.integrate import Record, Tangent, advance
+    from cvbvs.solve.shooting import RANGE_SAMPLES_PER_PERIOD, PeriodMap, floquet_multipliers
+    from cvbvs.solve.simulate import simulate
+
+    print("\n=== (s) shooting: one Newton iteration on the period-1 map (n = 2) ===")
+    reps = 3 if quick else 9
+    periods = 20 if quick else 100
+    out = {"against": against}
+    old = kernel_from_git(against) if against else None
+    for name, kw in (("literal", {"omega": 1.95}), ("diagnostic", {})):
+        start = simulate(name, transient_periods=20, sampled_periods=1, **kw)
+        pm = PeriodMap(start.system)
+        z0, spp, dim = start.final_state, pm.steps_per_period, pm.dim
+
+        def plain():
+            t = time.perf_counter()
+            pm(z0, periods)
+            return (time.perf_counter() - t) / (periods * spp) * 1e6
+
+        def jacobian():
+            t = time.perf_counter()
+            pm(z0, periods, jacobian=True)
+            return (time.perf_counter() - t) / (periods * spp) * 1e6
+
+        def tangent(kernel=None):
+            def timed():
+                z = z0.copy()
+                tg = Tangent(np.ones(dim) / np.sqrt(dim), 0, spp, np.zeros(periods))
+                info = np.zeros(2, dtype=np.int64)
+                t = time.perf_counter()
+                advance(z, 0, periods * spp, pm.stepper, pm.tau0, pm.system.omega_tau,
+                        pm.arrays, Record.nothing(dim), tg, pm.bound, info)
+                return (time.perf_counter() - t) / (periods * spp) * 1e6
+            if kernel is None:
+                return timed
+            return lambda: _swapped_call(kernel, timed)
+
+        def newton():
+            t = time.perf_counter()
+            v = pm(z0, 1, jacobian=True, dense_per_period=RANGE_SAMPLES_PER_PERIOD)
+            la.solve(v.jacobian - np.eye(dim), z0 - v.state)
+            floquet_multipliers(v.jacobian)
+            return (time.perf_counter() - t) * 1e3
+
+        runs = {"plain": plain, "tangent": tangent(), "jacobian": jacobian, "newton": newton}
+        if old is not None:
+            runs[f"tangent@{against}"] = tangent(old)
+        for f in runs.values():
+            f()  # warm-up: compilation / cache loading
+        times = {k: [] for k in runs}
+        for _ in range(reps):
+            for k, f in runs.items():
+                times[k].append(f())
+        best = {k: min(v) for k, v in times.items()}
+        period_ms = best["plain"] * spp / 1e3
+        print(f"{name:>10}: us per step (min of {reps}): plain {best['plain']:.3f}, one tangent "
+              f"{best['tangent']:.3f}, Jacobian ({dim} columns) {best['jacobian']:.3f} "
+              f"({best['jacobian'] / best['plain']:.1f}x plain); Newton iteration "
+              f"{best['newton']:.2f} ms = {best['newton'] / period_ms:.1f} plain periods")
+        if old is not None:
+            ratio = best["tangent"] / best[f"tangent@{against}"]
+            print(f"{'':>10}  one tangent with the kernel of {against}: "
+                  f"{best[f'tangent@{against}']:.3f} us per step (now / then {ratio:.3f})")
+            out[f"tangent_ratio_{name}"] = ratio
+        out[name] = dict(best, newton_periods=best["newton"] / period_ms)
+    return out
+
+
+def _swapped_call(kernel, timed):
+    with kernel_swapped(kernel):
+        return timed()
+
+
+def _part_s_result(s: dict) -> str:
+    lit = s["literal"]
+    out = (f"newton_ms_literal={lit['newton']:.3g} "
+           f"newton_periods_literal={lit['newton_periods']:.3g} "
+           f"jacobian_over_plain={lit['jacobian'] / lit['plain']:.3g}")
+    if s["against"]:
+        worst = max(s["tangent_ratio_literal"], s["tangent_ratio_diagnostic"])
+        out += f" tangent_step_over_{s['against']}={worst:.3g}"
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="smoke run (< 1 min)")
-    ap.add_argument("--only", choices=("a", "c"), help="run one part")
+    ap.add_argument("--only", choices=("a", "c", "s"), help="run one part")
     ap.add_argument("--against", metavar="REV",
                     help="part (a) also times the kernel of git revision REV, interleaved")
     args = ap.parse_args(argv)
@@ -786,6 +890,9 @@ def main(argv=None) -> int:
         c = part_c(args.quick, kernel_structure())
         print(f"RESULT {_part_c_result(c)}")
         return 0
+    if args.only == "s":
+        print(f"RESULT {_part_s_result(part_s(args.quick, args.against))}")
+        return 0
     a = part_a(args.quick, args.against)
     if args.only == "a":
         print(f"RESULT {_part_a_result(a)}")
@@ -794,6 +901,7 @@ def main(argv=None) -> int:
           "===")
     b = [part_b_profile(name, args.quick) for name in ("literal", "diagnostic")]
     c = part_c(args.quick, a["struct"])
+    sh = part_s(args.quick)
 
     print("\n=== summary ===")
     print(f"etdrk4 step at n = 2: {a['us_step']:.3f} us (median {a['us_step_med']:.3f}); "
@@ -807,7 +915,7 @@ def main(argv=None) -> int:
     print("speedup_vs_scipy below = the smallest of these (profile and vector field)")
     print(f"total benchmark time {time.perf_counter() - t0:.0f} s")
     print(f"RESULT {_part_a_result(a)} speedup_vs_scipy={honest:.3g} "
-          f"{_part_c_result(c)}")
+          f"{_part_c_result(c)} {_part_s_result(sh)}")
     return 0
 
 

@@ -13,6 +13,12 @@ runs time only the per-value jobs and the gathering.
 "Time inside the kernel" is the sum of each value's kernel_seconds, recorded in its file.
 Last line: ``RESULT overhead_s_per_job=<x> speedup_j2=<y>`` (from the larger config).
 
+``--paper-values``: the same comparison value by value in-process (no pipeline), for the
+settled runs with and without shooting (settings.shooting), in the same run: besides the keys
+below, ``kernel_shooting_ms_per_value`` and ``kernel_no_shooting_ms_per_value`` (the headline
+``kernel_ms_per_value`` and ``label_agreement`` are those of the config's own settings), and
+``label_agreement_<other>`` / ``samples_agree_<other>`` of the other one.
+
 ``--paper``: the paper's studies (config/config.yaml, ``only`` the four sweeps, convergence
 and the examples) run from clean at -j2 in two scratch copies, ``stop: fixed`` then ``stop:
 settled`` (the kernel compiled once, untimed), up to the analysed datasets and tables (figures,
@@ -188,26 +194,35 @@ def compare_paper(fixed: Path, settled: Path) -> dict:
             "max_dev_vs_half": worst_half, "stops": stops}
 
 
+#: the runs of --paper-values: name -> the settings they override (settled with and
+#: without shooting, so that its kernel time is measured in the same run)
+RUN_MODES = {"fixed": {"stop": "fixed", "shooting": False},
+             "settled": {"stop": "settled", "shooting": False},
+             "shooting": {"stop": "settled", "shooting": True}}
+
+
 def _study_omega(args) -> dict:
-    """Every value of one study at one omega, fixed and settled in turn (interleaved, so that
-    the load falls on both alike), gathered and analysed as the pipeline does into
-    ``where``/<stop>/datasets|analysed/<study>/omega<w>.nc; returns the kernel seconds."""
+    """Every value of one study at one omega, fixed, settled and settled with shooting in
+    turn (interleaved, so that the load falls on all alike), gathered and analysed as the
+    pipeline does into ``where``/<mode>/datasets|analysed/<study>/omega<w>.nc; returns the
+    kernel seconds."""
     from cvbvs.analysis.study import analyse_study
     from cvbvs.pipeline.dataset import write_netcdf
     from cvbvs.pipeline.gather import study_dataset
     from cvbvs.pipeline.pointfile import write_point_npz
 
     study, omega, where = args
-    files: dict[str, list] = {"fixed": [], "settled": []}
-    kernel = {"fixed": 0.0, "settled": 0.0}
+    files: dict[str, list] = {mode: [] for mode in RUN_MODES}
+    kernel = {mode: 0.0 for mode in RUN_MODES}
     for point in study.points(omega):
         for stop in files:
-            result = point.job().updated(settings={"stop": stop}).run()
+            result = point.job().updated(settings=RUN_MODES[stop]).run()
             kernel[stop] += result.wall_time
             path = where / stop / "sims" / study.name / point.omega_key / f"{point.key}.npz"
             files[stop].append(write_point_npz(result, path))
     for stop, paths in files.items():
-        spec = {**study.to_dict(), "settings": {**study.settings, "stop": stop}}
+        spec = {**study.to_dict(), "omegas": [omega],  # one dataset per omega, as the rule's
+                "settings": {**study.settings, **RUN_MODES[stop]}}
         ds = study_dataset(paths, study.parameter, spec)
         name = f"omega{paths_key(omega)}.nc"
         write_netcdf(ds, where / stop / "datasets" / study.name / name)
@@ -242,24 +257,34 @@ def compare_paper_values(trim: int | None = None, names: list | None = None) -> 
         with ProcessPoolExecutor(2) as pool:
             done = list(pool.map(_study_omega, work))
         wall = time.perf_counter() - start
-        cmp = compare_paper(where / "fixed", where / "settled")
+        cmps = {mode: compare_paper(where / "fixed", where / mode)
+                for mode in ("settled", "shooting")}
         disk = {stop: {stage: disk_mb(where / stop / stage) for stage in
-                       ("sims", "datasets", "analysed")} for stop in ("fixed", "settled")}
+                       ("sims", "datasets", "analysed")} for stop in RUN_MODES}
     n = sum(d["values"] for d in done)
-    k = {stop: sum(d["kernel"][stop] for d in done) for stop in ("fixed", "settled")}
-    print(f"compared {cmp['values']} values in {wall:.0f} s; stops of the settled run: "
-          f"{cmp['stops']}")
+    k = {stop: sum(d["kernel"][stop] for d in done) for stop in RUN_MODES}
+    # the headline keys are the config's own settings (with or without shooting)
+    default = "shooting" if config["settings"].get("shooting") else "settled"
+    cmp = cmps[default]
+    for mode, c in cmps.items():
+        print(f"{mode}: compared {c['values']} values in {wall:.0f} s; stops: {c['stops']}")
     for stop, stages in disk.items():
         print(f"disk {stop}: " + ", ".join(f"{k} {v:.1f} MB" for k, v in stages.items()))
-    print(f"RESULT values={n} disk_mb={sum(disk['settled'].values()):.1f} "
-          f"disk_fixed_mb={sum(disk['fixed'].values()):.1f} kernel_ms_per_value={1e3 * k['settled'] / n:.1f} "
+    other = cmps["settled" if default == "shooting" else "shooting"]
+    suffix = "no_shooting" if default == "shooting" else "shooting"
+    print(f"RESULT values={n} disk_mb={sum(disk[default].values()):.1f} "
+          f"disk_fixed_mb={sum(disk['fixed'].values()):.1f} kernel_ms_per_value={1e3 * k[default] / n:.1f} "
           f"kernel_fixed_ms_per_value={1e3 * k['fixed'] / n:.1f} "
-          f"kernel_speedup={k['fixed'] / k['settled']:.2f} "
+          f"kernel_shooting_ms_per_value={1e3 * k['shooting'] / n:.1f} "
+          f"kernel_no_shooting_ms_per_value={1e3 * k['settled'] / n:.1f} "
+          f"kernel_speedup={k['fixed'] / k[default]:.2f} "
           f"label_agreement={cmp['label_agreement']:.4f} "
           f"max_poincare_dev={cmp['max_poincare_dev']:.2e} "
           f"max_dev_vs_own_band={cmp['max_dev_vs_own_band']:.2f} "
           f"max_dev_vs_half={cmp['max_dev_vs_half']:.2e} "
-          f"samples_agree={cmp['samples_agree']:.4f}")
+          f"samples_agree={cmp['samples_agree']:.4f} "
+          f"label_agreement_{suffix}={other['label_agreement']:.4f} "
+          f"samples_agree_{suffix}={other['samples_agree']:.4f}")
 
 
 def measure_paper(workdir: str | None = None, trim: int | None = None) -> None:
