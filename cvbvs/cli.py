@@ -29,6 +29,8 @@ parameter overrides (--set KEY=VALUE, dimensionless, repeatable):
 
 
 def _parse_value(text: str):
+    if text in ("true", "false"):  # as YAML writes them (--set lyapunov=true)
+        return text == "true"
     for cast in (int, float):
         try:
             return cast(text)

@@ -123,6 +123,18 @@ def test_cli_point_writes_a_file(tmp_path, capsys):
     assert ds.sizes["period"] == 4 and json.loads(ds.attrs["overrides"]) == {"kbN": 2e11}
 
 
+def test_cli_point_takes_switches_as_true_or_false(tmp_path):
+    out = tmp_path / "shot.nc"
+    rc = main(["point", "--set", "kbN=1.045475e12", "--set", "omega=1.95", "--set",
+               "stop=settled", "--set", "shooting=true", "--set", "lyapunov=true", "-q",
+               "-o", str(out)])
+    assert rc == 0
+    ds = xr.open_dataset(out)
+    assert ds.attrs["stop_reason"] == "shooting"
+    assert json.loads(ds.attrs["settings"])["shooting"] is True
+    assert ds["floquet_multiplier_modulus"].values[0] < 1
+
+
 def test_cli_rejects_bad_input_naming_the_field(tmp_path, capsys):
     rc = main(["point", "--set", "b=2", "-q", "-o", str(tmp_path / "x.nc")])
     assert rc == 2
