@@ -26,7 +26,7 @@ SIGNATURE = (
     "f8[:, ::1], f8[:, ::1], i8, i8, f8[:, ::1], i8, i8, f8[:, ::1], f8, "
     "i8[::1], f8[::1], i8, i8, f8[::1])"
 )
-#: Signature of cvbvs.solve.kernels.integrate_variational (the tangent matrix, C order, last).
+#: Signature of cvbvs.solve.kernels.integrate_variational (the (2m, k) tangent matrix last).
 VARIATIONAL_SIGNATURE = (
     "void(f8[::1], i8, i8, f8, f8, f8, i8, f8[:, :, ::1], f8[::1], f8[::1], f8[::1], f8[::1], "
     "f8[:, ::1], f8[:, ::1], i8, i8, f8[:, ::1], i8, i8, f8[:, ::1], f8, "

@@ -146,12 +146,12 @@ def advance(z: np.ndarray, step0: int, step1: int, stepper: "Stepper", tau0: flo
 
 def advance_variational(z: np.ndarray, step0: int, step1: int, stepper: "Stepper", tau0: float,
                         omega: float, arrays: SystemArrays, record: Record,
-                        columns: np.ndarray, bound: float, info: np.ndarray) -> None:
-    """:func:`advance` with a (k, 2m) C-ordered matrix of tangent rows ``columns`` advanced in
-    place with the state, never renormalised (:func:`variational_kernel`)."""
+                        tangents: np.ndarray, bound: float, info: np.ndarray) -> None:
+    """:func:`advance` with a (2m, k) C-ordered matrix whose k columns are tangent vectors,
+    advanced in place with the state, never renormalised (:func:`variational_kernel`)."""
     variational_kernel()[0](z, int(step0), int(step1), stepper.h, tau0, omega,
                             METHODS.index(stepper.method), stepper.lin, *arrays, *record,
-                            float(bound), info, columns)
+                            float(bound), info, tangents)
 
 
 # --- set-up in numpy --------------------------------------------------------------------------

@@ -366,21 +366,177 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
     info[1] = step1
 
 
+# --- the matrix tangent of shooting: every routine on all columns at once ------------------
+# A tangent matrix V is (2m, k) C-ordered: row i is coordinate i of the k tangent vectors, so
+# the innermost loops run along contiguous columns with no reduction between them, which
+# LLVM vectorises under strict IEEE arithmetic (a matrix-vector product's dot product it
+# cannot).  The state-dependent factors of the force's derivative are computed once per
+# stage, not once per column.
+
+
+@njit(cache=True, forceinline=True)
+def _mat_mat(A, X, out):
+    """out = A X (A: (r, s), X: (s, k))."""
+    for i in range(A.shape[0]):
+        for c in range(X.shape[1]):
+            out[i, c] = 0.0
+        for j in range(A.shape[1]):
+            a = A[i, j]
+            for c in range(X.shape[1]):
+                out[i, c] += a * X[j, c]
+
+
+@njit(cache=True, forceinline=True)
+def _mat_mat_add(A, X, out):
+    """out += A X."""
+    for i in range(A.shape[0]):
+        for j in range(A.shape[1]):
+            a = A[i, j]
+            for c in range(X.shape[1]):
+                out[i, c] += a * X[j, c]
+
+
+@njit(cache=True, forceinline=True)
+def _load_tangent_matrix(z, dZ, m, phi_b, veh, ce, cp, out, dy, dv):
+    """out = (d r / d z) dZ for every column of dZ: :func:`_load_and_cubic_tangent` on all
+    columns (``dy``, ``dv``: work rows of length k)."""
+    n = m - 2
+    k = dZ.shape[1]
+    yb = 0.0
+    vb = 0.0
+    for r in range(n):
+        yb += phi_b[r] * z[2 + r]
+        vb += phi_b[r] * z[m + 2 + r]
+    d = z[0] - yb
+    dd = z[m] - vb
+    e = z[1] - z[0]
+    de = z[m + 1] - z[m]
+    td = 3.0 * veh[0] * d * d
+    tdd = 3.0 * veh[1] * dd * dd
+    se = 3.0 * veh[2] * e * e
+    sde = 3.0 * veh[3] * de * de
+    for c in range(k):
+        dy[c] = 0.0
+        dv[c] = 0.0
+    for r in range(n):
+        p = phi_b[r]
+        for c in range(k):
+            dy[c] += p * dZ[2 + r, c]
+            dv[c] += p * dZ[m + 2 + r, c]
+    for c in range(k):
+        tire = td * (dZ[0, c] - dy[c]) + tdd * (dZ[m, c] - dv[c])
+        susp = se * (dZ[1, c] - dZ[0, c]) + sde * (dZ[m + 1, c] - dZ[m, c])
+        out[0, c] = susp - tire
+        out[1, c] = -susp
+    for j in range(n):
+        for c in range(k):
+            out[2 + j, c] = 0.0
+    for q in range(ce.shape[0]):  # d(u^3) = 3 u^2 du at each collocation point
+        u = 0.0
+        for i in range(n):
+            u += ce[q, i] * z[2 + i]
+        g = 3.0 * u * u
+        for c in range(k):
+            dy[c] = 0.0
+        for i in range(n):
+            w = ce[q, i]
+            for c in range(k):
+                dy[c] += w * dZ[2 + i, c]
+        for j in range(n):
+            w = cp[q, j] * g
+            for c in range(k):
+                out[2 + j, c] -= w * dy[c]
+
+
+@njit(cache=True, forceinline=True)
+def _etdrk4_tangent_matrix(z, a, b, c, V, m, E, E2, Q, F1, F2, F3, phi_b, veh, ce, cp,
+                           dW, DA, DB, DC, D0, D1, D2, D3, S, Vnew, dy, dv):
+    """:func:`_etdrk4_tangent` on every column of V: the new tangents into ``Vnew`` (``S``:
+    an (m, k) work matrix)."""
+    k = V.shape[1]
+    _mat_mat(E2, V, dW)
+    _load_tangent_matrix(z, V, m, phi_b, veh, ce, cp, D0, dy, dv)
+    DA[:, :] = dW
+    _mat_mat_add(Q, D0, DA)
+    _load_tangent_matrix(a, DA, m, phi_b, veh, ce, cp, D1, dy, dv)
+    DB[:, :] = dW
+    _mat_mat_add(Q, D1, DB)
+    _load_tangent_matrix(b, DB, m, phi_b, veh, ce, cp, D2, dy, dv)
+    _mat_mat(E2, DA, DC)
+    for i in range(m):
+        for col in range(k):
+            S[i, col] = 2.0 * D2[i, col] - D0[i, col]
+    _mat_mat_add(Q, S, DC)  # DC = E2 DA + Q (2 D2 - D0)
+    _load_tangent_matrix(c, DC, m, phi_b, veh, ce, cp, D3, dy, dv)
+    _mat_mat(E, V, Vnew)
+    _mat_mat_add(F1, D0, Vnew)
+    for i in range(m):
+        for col in range(k):
+            S[i, col] = 2.0 * (D1[i, col] + D2[i, col])
+    _mat_mat_add(F2, S, Vnew)
+    _mat_mat_add(F3, D3, Vnew)
+
+
+@njit(cache=True, forceinline=True)
+def _linear_derivative_matrix(X, R, m, MiK, MiC, Mi, out):
+    """:func:`_linear_derivative` on every column: out = A X + B R."""
+    k = X.shape[1]
+    for a in range(m):
+        for c in range(k):
+            out[a, c] = X[m + a, c]
+            out[m + a, c] = 0.0
+        for b in range(m):
+            mi, mk, mc = Mi[a, b], MiK[a, b], MiC[a, b]
+            for c in range(k):
+                out[m + a, c] += mi * R[b, c] - mk * X[b, c] - mc * X[m + b, c]
+
+
+@njit(cache=True, forceinline=True)
+def _rk4_tangent_matrix(a, b, c, z, V, h, m, MiK, MiC, Mi, phi_b, veh, ce, cp,
+                        DA, DB, DC, D0, D1, D2, D3, T1, T2, T3, T4, dy, dv):
+    """:func:`_rk4_tangent` on every column of V, in place."""
+    N = z.shape[0]
+    k = V.shape[1]
+    _load_tangent_matrix(z, V, m, phi_b, veh, ce, cp, D0, dy, dv)
+    _linear_derivative_matrix(V, D0, m, MiK, MiC, Mi, T1)
+    for i in range(N):
+        for col in range(k):
+            DA[i, col] = V[i, col] + 0.5 * h * T1[i, col]
+    _load_tangent_matrix(a, DA, m, phi_b, veh, ce, cp, D1, dy, dv)
+    _linear_derivative_matrix(DA, D1, m, MiK, MiC, Mi, T2)
+    for i in range(N):
+        for col in range(k):
+            DB[i, col] = V[i, col] + 0.5 * h * T2[i, col]
+    _load_tangent_matrix(b, DB, m, phi_b, veh, ce, cp, D2, dy, dv)
+    _linear_derivative_matrix(DB, D2, m, MiK, MiC, Mi, T3)
+    for i in range(N):
+        for col in range(k):
+            DC[i, col] = V[i, col] + h * T3[i, col]
+    _load_tangent_matrix(c, DC, m, phi_b, veh, ce, cp, D3, dy, dv)
+    _linear_derivative_matrix(DC, D3, m, MiK, MiC, Mi, T4)
+    for i in range(N):
+        for col in range(k):
+            V[i, col] += h / 6.0 * (T1[i, col] + 2.0 * T2[i, col] + 2.0 * T3[i, col]
+                                    + T4[i, col])
+
+
 @njit(cache=True)
 def integrate_variational(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_static,
                           f_dyn, veh, ce, cp, poincare_start, steps_per_period, poincare,
-                          dense_start, dense_stride, dense, bound, info, columns):
+                          dense_start, dense_stride, dense, bound, info, tangents):
     """:func:`integrate_steps` with a matrix of tangent vectors instead of one.
 
-    Each row of ``columns`` (k, 2m) is a perturbation advanced with the state, in the same
-    pass, by the exact derivative of the discrete map (the same stage routines as the single
-    tangent of :func:`integrate_steps`), never renormalised: started from the identity, the
-    rows end as the transposed Jacobian of the map from ``step0`` to ``step1`` (the monodromy
-    matrix over whole periods, :mod:`cvbvs.solve.shooting`).  A separate function, so that
-    the plain and single-tangent steps of :func:`integrate_steps` stay as they were.
+    The k columns of ``tangents`` (2m, k) are perturbations advanced with the state, in the
+    same pass, by the exact derivative of the discrete map (the differentiated stages of
+    :func:`_etdrk4_step` / :func:`_rk4_stages`, on all columns at once), never renormalised:
+    started from the identity they end as the Jacobian of the map from ``step0`` to
+    ``step1`` (the monodromy matrix over whole periods, :mod:`cvbvs.solve.shooting`).  A
+    separate function, so that the plain and single-tangent steps of
+    :func:`integrate_steps` stay as they were.
     """
     N = z.shape[0]
     m = N // 2
+    k = tangents.shape[1]
     MiK = lin[LIN_MIK, :m, :m]
     MiC = lin[LIN_MIC, :m, :m]
     Mi = lin[LIN_MI, :m, :m]
@@ -396,27 +552,30 @@ def integrate_variational(z, step0, step1, h, tau0, omega, method, lin, phi_b, f
     c = np.empty(N)
     znew = np.empty(N)
     w = np.empty(N)
-    dw = np.empty(N)
-    da = np.empty(N)
-    db = np.empty(N)
-    dc = np.empty(N)
-    dnew = np.empty(N)
     r0 = np.empty(m)
     r1 = np.empty(m)
     r2 = np.empty(m)
     r3 = np.empty(m)
-    d0 = np.empty(m)
-    d1 = np.empty(m)
-    d2 = np.empty(m)
-    d3 = np.empty(m)
     k1 = np.empty(N)
     k2 = np.empty(N)
     k3 = np.empty(N)
     k4 = np.empty(N)
-    t1 = np.empty(N)
-    t2 = np.empty(N)
-    t3 = np.empty(N)
-    t4 = np.empty(N)
+    dW = np.empty((N, k))
+    DA = np.empty((N, k))
+    DB = np.empty((N, k))
+    DC = np.empty((N, k))
+    Vnew = np.empty((N, k))
+    T1 = np.empty((N, k))
+    T2 = np.empty((N, k))
+    T3 = np.empty((N, k))
+    T4 = np.empty((N, k))
+    D0 = np.empty((m, k))
+    D1 = np.empty((m, k))
+    D2 = np.empty((m, k))
+    D3 = np.empty((m, k))
+    S = np.empty((m, k))
+    dy = np.empty(k)
+    dv = np.empty(k)
     for s in range(step0, step1 + 1):
         _record(s, z, poincare_start, steps_per_period, poincare, dense_start, dense_stride,
                 dense)
@@ -426,18 +585,16 @@ def integrate_variational(z, step0, step1, h, tau0, omega, method, lin, phi_b, f
         if method == 0:
             _etdrk4_step(z, tau, h, m, omega, E, E2, Q, F1, F2, F3, phi_b, f_static,
                          f_dyn, veh, ce, cp, w, a, b, c, r0, r1, r2, r3, znew)
-            for j in range(columns.shape[0]):
-                col = columns[j]
-                _etdrk4_tangent(z, a, b, c, col, m, E, E2, Q, F1, F2, F3, phi_b, veh,
-                                ce, cp, dw, da, db, dc, d0, d1, d2, d3, dnew)
-                col[:] = dnew
+            _etdrk4_tangent_matrix(z, a, b, c, tangents, m, E, E2, Q, F1, F2, F3, phi_b,
+                                   veh, ce, cp, dW, DA, DB, DC, D0, D1, D2, D3, S, Vnew,
+                                   dy, dv)
+            tangents[:, :] = Vnew
             z[:] = znew
         else:
             _rk4_stages(z, tau, h, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, ce, cp,
                         a, b, c, r0, r1, r2, r3, k1, k2, k3, k4)
-            for j in range(columns.shape[0]):
-                _rk4_tangent(a, b, c, z, columns[j], h, m, MiK, MiC, Mi, phi_b, veh, ce, cp,
-                             da, db, dc, d0, d1, d2, d3, t1, t2, t3, t4)
+            _rk4_tangent_matrix(a, b, c, z, tangents, h, m, MiK, MiC, Mi, phi_b, veh, ce, cp,
+                                DA, DB, DC, D0, D1, D2, D3, T1, T2, T3, T4, dy, dv)
             _rk4_update(z, h, k1, k2, k3, k4)
         for i in range(m):
             if not abs(z[i]) <= bound:  # also catches NaN

@@ -9,7 +9,9 @@ renormalised.  It converges to the continuous monodromy matrix at the method's o
 
 :func:`shoot` finds a fixed point of P^k (a period-k orbit) by Newton's method on
 F(z) = P^k(z) - z, (M - I) dz = -F with M the monodromy at z, guarded: a step whose residual
-does not fall (or whose trajectory is unbounded) is halved, up to :data:`MAX_HALVINGS` times.
+does not fall (or whose trajectory is unbounded) is halved, up to :data:`MAX_HALVINGS` times
+(each trial costs k plain periods; only the accepted one is evaluated again with its
+Jacobian, which repeats the same steps).
 Residual and step are measured per coordinate against :func:`cvbvs.solve.settle.tolerance`
 (the one home of the settled runs' thresholds): ``tol`` times the coordinate's range over the
 orbit's dense samples, plus the rounding noise floor.  The orbit has converged when both the
@@ -105,9 +107,9 @@ class PeriodMap:
         record = Record(0, spp, np.zeros((0, self.dim)), step0, stride, dense)
         info = np.zeros(2, dtype=np.int64)
         if jacobian:
-            columns = np.eye(self.dim)  # row j: the tangent started from e_j
+            tangents = np.eye(self.dim)  # column j: the tangent started from e_j
             advance_variational(state, step0, step1, self.stepper, self.tau0,
-                                self.system.omega_tau, self.arrays, record, columns,
+                                self.system.omega_tau, self.arrays, record, tangents,
                                 self.bound, info)
             self.tangent_periods += periods * self.dim
         else:
@@ -115,7 +117,7 @@ class PeriodMap:
                     self.arrays, record, Tangent.none(), self.bound, info)
         self.periods_integrated += periods
         ok = info[0] == STATUS_OK
-        return MapValue(state=state, jacobian=columns.T.copy() if jacobian and ok else None,
+        return MapValue(state=state, jacobian=tangents if jacobian and ok else None,
                         dense=dense if dense_per_period else None,
                         status="ok" if ok else "unbounded")
 
@@ -158,8 +160,8 @@ class Orbit:
         return float(np.log(np.abs(self.multipliers[0])) / self.periods)
 
 
-def _evaluate(period_map, z, periods, start_period):
-    return period_map(z, periods, jacobian=True, dense_per_period=RANGE_SAMPLES_PER_PERIOD,
+def _evaluate(period_map, z, periods, start_period, jacobian=True):
+    return period_map(z, periods, jacobian=jacobian, dense_per_period=RANGE_SAMPLES_PER_PERIOD,
                       start_period=start_period)
 
 
@@ -202,16 +204,17 @@ def shoot(period_map: PeriodMap, z0, periods: int = 1, *, tol: float = 1e-10,
         step = 1.0
         for _ in range(MAX_HALVINGS + 1):  # guarded step: the residual must fall
             trial = z + step * dz
-            trial_value = _evaluate(period_map, trial, k, start_period)
+            # without the Jacobian (2m times cheaper): a refused trial needs none
+            trial_value = _evaluate(period_map, trial, k, start_period, jacobian=False)
             if trial_value.status == "ok":
-                trial_F = trial_value.state - trial
-                trial_r = float(np.max(np.abs(trial_F) / scale))
+                trial_r = float(np.max(np.abs(trial_value.state - trial) / scale))
                 if trial_r < r or trial_r <= 1:
                     break
             step *= 0.5
         else:
             return failed("no step reduces the residual", iteration, residuals, r)
-        z, value, F = trial, trial_value, trial_F
+        z, value = trial, _evaluate(period_map, trial, k, start_period)  # the same steps
+        F = value.state - z
         scale = tolerance(value.dense, tol)
         r = float(np.max(np.abs(F) / scale))
         residuals.append(r)
