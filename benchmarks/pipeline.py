@@ -160,6 +160,7 @@ def compare_paper(fixed: Path, settled: Path) -> dict:
     n = same = within = 0
     worst_range = worst_own = worst_half = 0.0
     stops: dict[str, int] = {}
+    outside: list[str] = []
     for a_fixed in sorted((fixed / "analysed").rglob("*.nc")):
         rel = a_fixed.relative_to(fixed / "analysed")
         with xr.open_dataset(a_fixed) as af, xr.open_dataset(settled / "analysed" / rel) as as_, \
@@ -188,7 +189,15 @@ def compare_paper(fixed: Path, settled: Path) -> dict:
                 worst_range = max(worst_range, float(dev["range"].max()))
                 worst_own = max(worst_own, float(dev["own"].max()))
                 worst_half = max(worst_half, float(dev["half"].max()))
-                within += int(np.all((dev["range"] <= 1e-9) | (dev["own"] <= 1.0)))
+                agree = bool(np.all((dev["range"] <= 1e-9) | (dev["own"] <= 1.0)))
+                within += int(agree)
+                if not agree:  # named, with its worst coordinate's deviations
+                    j = int(np.argmax(np.minimum(dev["range"] / 1e-9, dev["own"])))
+                    outside.append(f"{rel} {param}={df[param].values[i]:.10g} coordinate {j}: "
+                                   f"{dev['range'][j]:.2e} of range, {dev['own'][j]:.2f} of "
+                                   f"the fixed run's band, {dev['half'][j]:.2e} of its half")
+    for line in outside:
+        print(f"  samples outside both bounds: {line}")
     return {"values": n, "label_agreement": same / n, "samples_agree": within / n,
             "max_poincare_dev": worst_range, "max_dev_vs_own_band": worst_own,
             "max_dev_vs_half": worst_half, "stops": stops}
