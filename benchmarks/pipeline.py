@@ -239,6 +239,17 @@ def _study_omega(args) -> dict:
     return {"kernel": kernel, "values": len(files["fixed"])}
 
 
+def _warm_kernels() -> None:
+    """Compile (or load from numba's cache) every kernel a mode calls, before any is timed:
+    a value's kernel seconds would otherwise include the first call's compilation (the
+    pipeline's jobs load the ahead-of-time build instead)."""
+    from cvbvs.solve.simulate import simulate
+
+    for mode in RUN_MODES.values():
+        simulate("literal", kbN=1.045475e12, omega=1.95, transient_periods=12,
+                 sampled_periods=4, lyapunov=True, **mode)
+
+
 def paths_key(omega: float) -> str:
     from cvbvs.pipeline.paths import format_number
 
@@ -263,7 +274,7 @@ def compare_paper_values(trim: int | None = None, names: list | None = None) -> 
         work = [(s, w, where) for name, s in studies.items() if name in chosen
                 for w in s.omegas if not s.continuation]
         start = time.perf_counter()
-        with ProcessPoolExecutor(2) as pool:
+        with ProcessPoolExecutor(2, initializer=_warm_kernels) as pool:
             done = list(pool.map(_study_omega, work))
         wall = time.perf_counter() - start
         cmps = {mode: compare_paper(where / "fixed", where / mode)

@@ -263,7 +263,7 @@ STUDY_VARIABLES: dict[str, tuple[str, str]] = {
     "omega_tau": ("forcing frequency in tau units", "1"),
     "periods_integrated": ("forcing periods the state was integrated over (the Lyapunov "
                            "tangent's extension included)", "1"),
-    "stop_reason": ("why the run stopped (settings.stop)", "1"),
+    "stop_reason": ("why the run stopped (settings.stop and settings.shooting)", "1"),
     "settled_cycle_period": ("period, in forcing periods, of the settled cycle whose "
                              "repetition fills the record (0: the record was integrated)",
                              "1"),

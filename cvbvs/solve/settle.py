@@ -69,9 +69,10 @@ ATTRACTION = 100.0  #: contraction of the cycle differences that counts as attra
 NOISE_FLOOR = 1e-9
 #: cycles over which the distance to a shot orbit must fall (see the module docstring)
 CONTRACTION_CYCLES = 3
-#: Newton steps of one shooting attempt inside a settled run: from the state after a short
-#: transient a period-1 orbit converges in 0 - 5 (measured on the paper's values); more
-#: would mostly be spent on motion that has no stable orbit there
+#: Newton steps of one shooting attempt inside a settled run.  Measured: a literal-profile
+#: paper value is within the tolerance of its orbit after 10 periods (0 steps: one Jacobian
+#: evaluation); the diagnostic profile's default point, still in its non-linear transient
+#: there, takes 8.  More would mostly be spent on motion that has no stable orbit there
 SHOOT_MAX_ITER = 8
 
 
