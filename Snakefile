@@ -16,6 +16,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/basins.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/book.smk"
+include: "workflow/rules/paper_book.smk"
 
 
 rule all:
@@ -24,4 +25,5 @@ rule all:
         tables=all_tables(),
         figures=all_figures(),
         book=all_book(),
+        paper_book=paper_book(),
     default_target: True

@@ -158,3 +158,13 @@ EXAMPLE_PREFIX = "examples-"
 
 def is_example(study_name: str) -> bool:
     return study_name.startswith(EXAMPLE_PREFIX)
+
+
+#: The studies of the paper itself, by their names in config/config.yaml (and
+#: config/paper.yaml's ``only``): its four sweeps, the convergence study and the example
+#: points.  The pipeline runs them, their tables and figures and the paper's book first.
+PAPER_STUDY_NAMES = (*TABLE_STUDIES.values(), "convergence")
+
+
+def is_paper_study(study_name: str) -> bool:
+    return study_name in PAPER_STUDY_NAMES or is_example(study_name)

@@ -29,6 +29,14 @@ BOOK_PARAMETERS = f"{BOOK_DIR}/parameters.json"
 #: the verdict on every claim of the paper (rule claims); the book reads it
 CLAIMS = f"{RESULTS}/claims.json"
 
+#: The paper's book (issue 12, results first): the paper's chapters only, built from the
+#: paper's studies as soon as they are done, long before the maps; its own parameters and
+#: verdicts, judged on the paper's studies alone.  The complete book above supersedes it.
+PAPER_BOOK_DIR = f"{RESULTS}/book-paper"
+PAPER_BOOK_HTML = f"{PAPER_BOOK_DIR}/_build/html/index.html"
+PAPER_BOOK_PARAMETERS = f"{PAPER_BOOK_DIR}/parameters.json"
+PAPER_CLAIMS = f"{PAPER_BOOK_DIR}/claims.json"
+
 
 #: What a study may be called: it is a folder name under every results stage, and a wildcard
 #: of the rules.  A letter or digit first (no ".." or ".hidden", no "-option"), then letters,

@@ -23,6 +23,9 @@ def main(argv=None) -> int:
     a.add_argument("--claims", default=None,
                    help="the claims' verdicts (default: RESULTS/claims.json, written by "
                         "python -m cvbvs.paper.claims)")
+    a.add_argument("--paper-book", action="store_true",
+                   help="the paper's book (results/book-paper): a note atop its first page "
+                        "says that the complete book supersedes it")
     p = sub.add_parser("parameters", help="write parameters.json from a pipeline config")
     p.add_argument("--config", default="config/config.yaml")
     p.add_argument("-o", "--output", default="results/book/parameters.json")
@@ -31,7 +34,7 @@ def main(argv=None) -> int:
         from .assemble import assemble
 
         out = assemble(args.results, args.book, args.out, parameters=args.parameters,
-                       claims=args.claims)
+                       claims=args.claims, paper_book=args.paper_book)
         print(f"cvbvs.report: wrote the book sources to {out}")
         return 0
     import yaml

@@ -189,9 +189,33 @@ def _insert_studies(toc: dict, extra: list[str]) -> dict:
     return toc
 
 
+def _configured_figure(data: BookData, kind: str, stem: str) -> bool:
+    """Whether a figure of "Where the dynamics live" belongs to a study of parameters.json: a
+    results folder may hold the figures of studies this book leaves out (the paper's book is
+    built beside the complete one)."""
+    if kind == "maps":
+        return stem in data.maps
+    if kind == "continuation":
+        return f"{stem}-up" in data.continuations
+    return multistability.has_starts(data.params["studies"])  # a basin needs a study's starts
+
+
+#: The note atop the paper's book (results/book-paper): it is built first, and the complete
+#: book supersedes it.
+PAPER_BOOK_NOTE = f"""```{{note}}
+This is the **paper's book**: the chapters of the paper's own studies, built as soon as they
+were done. The complete book -- with the extensions, the regime maps and the claims judged on
+every study -- is built after them, at `{paths.BOOK_HTML}`; once it is there it supersedes
+this one.
+```
+
+"""
+
+
 def assemble(results: str | Path = "results", book: str | Path = "book",
              out: str | Path = "results/book/src", parameters: str | Path | None = None,
-             claims: str | Path | None = None) -> Path:
+             claims: str | Path | None = None, paper_book: bool = False) -> Path:
+    """``paper_book``: the paper's book (:data:`PAPER_BOOK_NOTE` atop its first page)."""
     results, book, out = Path(results), Path(book), Path(out)
     data = BookData(results, parameters, claims)
     if out.exists():
@@ -205,6 +229,8 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
                      out / "figures" / f"{name}.png")
     for kind in ("maps", "continuation", "basins"):  # the figures of "Where the dynamics live"
         for png in sorted((results / "figures" / kind).glob("*.png")):
+            if not _configured_figure(data, kind, png.stem):
+                continue
             (out / "figures" / kind).mkdir(parents=True, exist_ok=True)
             shutil.copy2(png, out / "figures" / kind / png.name)
     # fragments
@@ -243,6 +269,10 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
         if rel.startswith(GENERATED + "/") or rel in listed:
             continue
         page.unlink()  # a page outside the toc: Sphinx would warn
+    if paper_book:
+        root = out / f"{toc['root']}.md"
+        title, _, rest = root.read_text(encoding="utf-8").partition("\n")
+        _write(root, f"{title}\n\n{PAPER_BOOK_NOTE}{rest.lstrip()}")
     # config with substitutions
     cfg = yaml.safe_load((out / "_config.yml").read_text(encoding="utf-8"))
     subs = fr.substitutions(data)

@@ -53,6 +53,12 @@ def study_summary(ds) -> dict:
             "checked": checked, "not_robust": int(not_robust.sum()), "rows": rows}
 
 
+def has_starts(studies: dict) -> bool:
+    """Whether a study of parameters.json's ``studies`` runs several starts (a basin slice
+    needs one: cvbvs.pipeline.basins)."""
+    return any(rec.get("starts") for rec in studies.values())
+
+
 def multistability_md(results: str | Path, studies: dict) -> str:
     """The fragment: ``studies`` is parameters.json's "studies" (name -> record)."""
     results = Path(results)
@@ -86,7 +92,7 @@ def multistability_md(results: str | Path, studies: dict) -> str:
                     out.append(f"| … | {len(s['rows']) - MAX_ROWS} more values |")
                 out.append("")
     basins = sorted((results / "figures" / "basins").glob("*.png")) \
-        if (results / "figures" / "basins").is_dir() else []
+        if has_starts(studies) and (results / "figures" / "basins").is_dir() else []
     for png in basins:
         out.append(f"```{{figure}} /figures/basins/{png.name}\n:name: fig-basin-{png.stem}\n"
                    f":width: 80%\n:alt: basin of attraction {png.stem}\n\nBasin of attraction "

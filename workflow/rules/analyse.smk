@@ -3,7 +3,7 @@
 
 
 rule analyse_study:
-    priority: PRIORITY["results"]
+    priority: priority_of("results")
     conda:
         ENV
     input:
@@ -21,7 +21,7 @@ rule analyse_study:
 
 
 rule table:
-    priority: PRIORITY["results"]
+    priority: PRIORITY["paper_results"]
     conda:
         ENV
     input:

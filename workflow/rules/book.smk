@@ -3,13 +3,18 @@
 # re-simulating.  `python -m cvbvs.report` does the work; the rules only call it.
 
 
+def book_profiles(studies):
+    """The profiles parameters.json describes: the studies' and the literal one (Table 1)."""
+    return sorted({profile_file(s) for s in studies.values()}
+                  | {str(PACKAGE / "model" / "profiles" / "literal.yaml")})
+
+
 rule parameters:
     """Table 1, the dimensionless values, natural frequencies and option effects, as JSON."""
     conda:
         ENV
     input:
-        profiles=sorted({profile_file(s) for s in STUDIES.values()}
-                        | {str(PACKAGE / "model" / "profiles" / "literal.yaml")}),
+        profiles=book_profiles(STUDIES),
         core=CORE_SOURCES,
         code=REPORT_SOURCES,
     output:
@@ -42,13 +47,17 @@ rule book:
         code=REPORT_SOURCES,
     output:
         BOOK_HTML,
+    params:
+        root=paths.BOOK_DIR,
+        kind="",
     log:
         "logs/book/book.log",
     shell:
         """
-        (rm -rf results/book/_build \
+        (rm -rf {params.root}/_build \
          && python -m cvbvs.report assemble --results results --book $(dirname {input.config:q}) \
-              --parameters {input.parameters:q} --claims {input.claims:q} --out results/book/src \
-         && jupyter-book build results/book/src --path-output results/book -W -n --keep-going \
+              --parameters {input.parameters:q} --claims {input.claims:q} \
+              --out {params.root}/src {params.kind} \
+         && jupyter-book build {params.root}/src --path-output {params.root} -W -n --keep-going \
         ) > {log:q} 2>&1
         """

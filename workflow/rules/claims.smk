@@ -3,11 +3,13 @@
 # does the work (cvbvs/paper/claims/studies.py says which studies the claims are judged on).
 
 
-def claims_inputs():
-    """The analysed datasets of every sweep (not example points, maps or continuations), in
-    the config's order of studies and omegas: the order the verdicts are computed in."""
+def claims_inputs(keep=lambda name: True):
+    """The analysed datasets of every sweep (not example points, maps or continuations) whose
+    name ``keep`` accepts, in the config's order of studies and omegas: the order the
+    verdicts are computed in."""
     return [paths.analysed_file(name, paths.format_number(w)) for name, s in STUDIES.items()
-            if not (s.map or s.continuation or is_example(name)) for w in s.omegas]
+            if keep(name) and not (s.map or s.continuation or is_example(name))
+            for w in s.omegas]
 
 
 rule claims:

@@ -5,7 +5,7 @@ import sys
 from importlib.machinery import EXTENSION_SUFFIXES
 from pathlib import Path
 
-from cvbvs.paper.vocabulary import TABLE_STUDIES, is_example
+from cvbvs.paper.vocabulary import TABLE_STUDIES, is_example, is_paper_study
 from cvbvs.pipeline import paths
 from cvbvs.pipeline.config import ConfigError, check_config, load_config
 from cvbvs.pipeline.basins import load_basins
@@ -78,10 +78,20 @@ CORE_FINGERPRINT = paths.CORE_FINGERPRINT
 # The software of every rule, for `snakemake --use-conda` (the same pinned requirements).
 ENV = "../envs/cvbvs.yaml"
 
-# Results first (issue 12): once a study's values are done, its dataset, analysis, tables and
-# figures run before further simulations; per-value simulations (the paper's studies and the
-# extensions) before the batched ones (maps, continuation chains); the book last.
-PRIORITY = {"results": 30, "values": 20, "batches": 0}
+# Results first (issue 12): the paper's studies' values before any other simulation; once a
+# study's values are done, its dataset, analysis, tables and figures (and for the paper's
+# studies the paper's book, paper_book.smk) run before further simulations; the extensions'
+# per-value simulations before the batched ones (maps, continuation chains); the complete
+# book last.  The greedy scheduler (profiles/default) starts the ready jobs of highest
+# priority first; a priority does not pass to a job's inputs, hence the paper's values are
+# raised themselves.
+PRIORITY = {"paper_results": 40, "paper_values": 30, "results": 25, "values": 20, "batches": 0}
+
+
+def priority_of(stage):
+    """A rule's priority for the study of its wildcards: ``stage`` is "results" or "values",
+    raised to the paper's when the study is one of the paper's."""
+    return lambda w: PRIORITY[f"paper_{stage}" if is_paper_study(w.study) else stage]
 
 KERNEL_DIR = paths.KERNEL_DIR
 if config["kernel"] == "aot":

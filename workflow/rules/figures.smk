@@ -3,7 +3,7 @@
 
 
 rule figure:
-    priority: PRIORITY["results"]
+    priority: lambda w: PRIORITY["paper_results" if w.name in PAPER_FIGURE_NAMES else "results"]
     conda:
         ENV
     input:

@@ -2,7 +2,7 @@
 
 
 rule gather_study:
-    priority: PRIORITY["results"]
+    priority: priority_of("results")
     conda:
         ENV
     input:

@@ -67,7 +67,7 @@ rule simulate_batch:
 
 rule simulate_value:
     """One point: writes Poincare samples, the dense record and the status to a light .npz."""
-    priority: PRIORITY["values"]
+    priority: priority_of("values")
     conda:
         ENV
     input:
