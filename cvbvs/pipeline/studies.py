@@ -38,6 +38,7 @@ Nothing here knows about Snakemake; the workflow calls :func:`load_studies` and
 from __future__ import annotations
 
 import math
+import pickle
 from dataclasses import dataclass, field, replace
 from typing import Any, Mapping
 
@@ -217,6 +218,25 @@ def _grid_values(path: str, grid: Mapping[str, Any], parameter: str) -> tuple:
     return out
 
 
+#: steps_problem's answers in this process, by what it reads of the system: the default
+#: config asks 924 times (every omega of the maps, at both ends of each grid), about half of
+#: them on a system it has seen (fp, the harmonic amplitude, leaves the linearisation and the
+#: step's matrices alone), and each answer costs two matrix exponentials: 2 s of every
+#: Snakemake start before (README "Where the time goes").
+_STEP_CHECKS: dict[bytes, str | None] = {}
+
+
+def _steps_problem(system, method: str, steps_per_period: int) -> str | None:
+    """:func:`cvbvs.solve.stability.steps_problem`, remembered: keyed by every field of the
+    system but the harmonic load ``f_dyn`` and the coefficients it was assembled from (the
+    check reads neither: the static equilibrium, its linearisation and the step's matrices
+    are built from the arrays)."""
+    key = pickle.dumps((replace(system, coeffs=None, f_dyn=None), method, steps_per_period))
+    if key not in _STEP_CHECKS:
+        _STEP_CHECKS[key] = steps_problem(system, method, steps_per_period)
+    return _STEP_CHECKS[key]
+
+
 def load_study(name: str, entry: Mapping[str, Any], global_settings: Mapping[str, Any],
                path: str = "studies") -> Study:
     """One study of a config that passed the schema; every error names the config field."""
@@ -271,8 +291,8 @@ def load_study(name: str, entry: Mapping[str, Any], global_settings: Mapping[str
             except ProfileError as err:
                 where = "fixed" if str(err).split(":")[0] in fixed else "grid"
                 raise ConfigError(f"{here}.{where}: {err}") from None
-            problem = steps_problem(assemble(coeffs), run_settings.method,
-                                    run_settings.steps_per_period)
+            problem = _steps_problem(assemble(coeffs), run_settings.method,
+                                     run_settings.steps_per_period)
             if problem:
                 raise ConfigError(f"{here}.settings.steps_per_period: at omega={w}, "
                                    f"{parameter}={format_number(v)}: {problem}")

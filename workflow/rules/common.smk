@@ -1,4 +1,5 @@
 # Configuration, its validation, and the mapping between studies and file names.
+import compileall
 import json
 import os
 import sys
@@ -53,6 +54,11 @@ PACKAGE = WORKFLOW_DIR / "cvbvs"
 # dependencies: workflow/envs/cvbvs.yaml).
 os.environ["PYTHONPATH"] = os.pathsep.join(
     [os.path.abspath(workflow.basedir)] + [p for p in [os.environ.get("PYTHONPATH")] if p])
+# ... and import it from bytecode compiled once here, not from source in every job: where
+# PYTHONDONTWRITEBYTECODE is set (as on the reference machine) each of ~2 000 per-value jobs
+# compiled ~25 modules afresh, 0.1 s of its 0.3 s start-up (measured, README "Where the time
+# goes").  A file already compiled is only stat'ed; a read-only checkout is left as it is.
+compileall.compile_dir(str(PACKAGE), quiet=2)
 CORE_SOURCES = sorted(
     str(p) for folder in ("model", "solve") for p in (PACKAGE / folder).rglob("*")
     if p.is_file() and p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts
