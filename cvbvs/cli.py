@@ -161,26 +161,41 @@ def _several_starts(result, starts: dict, arrived=None):
 
 def cmd_batch(args) -> int:
     """A batch of points (a sweep job): one light .npz per point in the output directory;
-    a line per point on stderr (the job's log: progress counted in values, not jobs)."""
+    a line per point on stderr (the job's log: progress counted in values, not jobs).
+    ``--cells STUDY``: a regime map's cells instead, to one NetCDF file
+    (:mod:`cvbvs.pipeline.mapcells`)."""
+    import json
     from pathlib import Path
 
     from .pipeline.jobs import BatchJob
     from .pipeline.pointfile import write_point_npz
 
-    _writable(args.output, directory=True)
+    _writable(args.output, directory=not args.cells)
     job = BatchJob.from_json(args.job)
-    out = Path(args.output)
-    out.mkdir(parents=True, exist_ok=True)
-    start, n = time.perf_counter(), len(job.points)
-    arrived = None  # the state a continuation brings to the next point
-    for i, (key, point_job, result) in enumerate(job.run(), 1):
-        found = _several_starts(result, job.starts,
-                                arrived if result.continued_from is not None else None)
-        write_point_npz(result, out / f"{key}.npz", job=point_job.to_json(), found=found)
-        arrived = result.final_state
-        if not args.quiet:
-            print(f"[{i}/{n}] {key}: {result.status} (kernel {result.wall_time:.2f} s, "
-                  f"{time.perf_counter() - start:.1f} s so far)", file=sys.stderr, flush=True)
+
+    def run_batch(out: Path) -> list:
+        out.mkdir(parents=True, exist_ok=True)
+        start, n, files = time.perf_counter(), len(job.points), []
+        arrived = None  # the state a continuation brings to the next point
+        for i, (key, point_job, result) in enumerate(job.run(), 1):
+            found = _several_starts(result, job.starts,
+                                    arrived if result.continued_from is not None else None)
+            files.append(write_point_npz(result, out / f"{key}.npz", job=point_job.to_json(),
+                                         found=found))
+            arrived = result.final_state
+            if not args.quiet:
+                print(f"[{i}/{n}] {key}: {result.status} (kernel {result.wall_time:.2f} s, "
+                      f"{time.perf_counter() - start:.1f} s so far)", file=sys.stderr,
+                      flush=True)
+        return files
+
+    if not args.cells:
+        run_batch(Path(args.output))
+        return 0
+    from .pipeline.mapcells import write_map_cells
+
+    study = json.loads(args.cells)
+    write_map_cells(run_batch, study["parameter"], study, args.output)
     return 0
 
 
@@ -283,6 +298,10 @@ def build_parser() -> argparse.ArgumentParser:
                             '"continuation": false, "points": [{"key": ..., "overrides": '
                             '{...}}, ...]}')
     batch.add_argument("-o", "--output", required=True, help="directory for <key>.npz files")
+    batch.add_argument("--cells", metavar="STUDY",
+                       help="a regime map's cells: gather and analyse the batch and write what "
+                            "the map reads of each value to the NetCDF file -o; STUDY: the "
+                            "study's record (JSON, with its parameter and this omega)")
     batch.add_argument("-q", "--quiet", action="store_true", help="no per-point progress line on stderr")
     batch.set_defaults(func=cmd_batch)
 

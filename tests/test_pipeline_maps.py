@@ -15,7 +15,7 @@ SETTINGS = {"transient_periods": 20, "sampled_periods": 24, "steps_per_period": 
             "dense_per_period": 16, "dense_periods": 12, "lyapunov": True}
 MAP = {"profile": "diagnostic", "parameter": "fp",
        "grid": {"from": 1.0e-2, "to": 4.0e-2, "num": 4},
-       "omegas": {"from": 1.0, "to": 4.0, "num": 3, "spacing": "log"}, "batch": 4, "map": True}
+       "omegas": {"from": 1.0, "to": 4.0, "num": 3, "spacing": "log"}, "batch": 2, "map": True}
 CONFIG = {
     "kernel": "aot", "settings": SETTINGS,
     "studies": {
@@ -49,13 +49,13 @@ def project(tmp_path_factory):
 
 @pytest.mark.pipeline
 def test_every_netcdf_file_of_a_run_is_cf(project):
-    """Gathered, analysed, map and continuation datasets: compliance-checker cf:1.8 finds
-    no error and no warning (the point file: tests/test_cf.py)."""
+    """Gathered, analysed, map cells, map and continuation datasets: compliance-checker
+    cf:1.8 finds no error and no warning (the point file: tests/test_cf.py)."""
     from cf_check import cf_problems
 
     results = project / "results"
     files = {kind: sorted((results / kind).rglob("*.nc"))
-             for kind in ("datasets", "analysed", "maps")}
+             for kind in ("datasets", "analysed", "map-cells", "maps")}
     assert all(files.values()), files
     assert any("cont-up" in str(p) for p in files["analysed"])  # a continuation dataset
     problems = {str(p.relative_to(results)): cf_problems(p)
@@ -66,14 +66,18 @@ def test_every_netcdf_file_of_a_run_is_cf(project):
 @pytest.mark.pipeline
 def test_batch_logs_count_values(project):
     """A batch job's log says how far it is, in values (progress that means something)."""
-    log = sorted((project / "logs" / "batches" / "map").rglob("*.log"))[0]
+    log = sorted((project / "logs" / "map-cells" / "map").rglob("*.log"))[0]
     lines = [l for l in log.read_text().splitlines() if l.startswith("[")]
-    assert [l.split("]")[0] for l in lines] == ["[1/4", "[2/4", "[3/4", "[4/4"], lines
+    assert [l.split("]")[0] for l in lines] == ["[1/2", "[2/2"], lines
 
 
 @pytest.mark.pipeline
-def test_a_map_runs_one_batch_per_omega_and_stacks_its_rows(project):
-    assert len(list((project / "results" / "batches" / "map").glob("omega*/b*"))) == 3
+def test_a_map_stores_its_cells_only_and_stacks_its_rows(project):
+    """Two batches per omega, each one job that keeps the cells' summaries: no per-value
+    file, gathered or analysed dataset of the map is left."""
+    assert len(list((project / "results" / "map-cells" / "map").glob("omega*/b*.nc"))) == 6
+    assert not any((project / "results" / stage / "map").exists()
+                   for stage in ("batches", "sims", "datasets", "analysed"))
     with xr.open_dataset(project / "results" / "maps" / "map.nc") as m:
         assert m.sizes["omega"] == 3 and m.sizes["fp"] == 4
         assert m["omega"].values.tolist() == [1.0, 2.0, 4.0]
@@ -82,12 +86,31 @@ def test_a_map_runs_one_batch_per_omega_and_stacks_its_rows(project):
 
 
 @pytest.mark.pipeline
-def test_batched_datasets_equal_per_value_datasets(project):
-    for omega in ("1", "2", "4"):
-        with xr.open_dataset(project / f"results/datasets/map/omega{omega}.nc") as a, \
-                xr.open_dataset(project / f"results/datasets/unbatched/omega{omega}.nc") as b:
-            for name in a.data_vars:
-                np.testing.assert_array_equal(a[name].values, b[name].values, err_msg=name)
+def test_map_cells_equal_the_per_value_jobs_gathered_and_analysed(project):
+    """The map's cells, simulated, gathered and analysed in its batch jobs, equal what the
+    same points give through a job per value, the gather job and the analyse job."""
+    from cvbvs.analysis.regime_map import MAP_INPUTS, map_rows
+    from cvbvs.analysis.study import open_analysed
+    from cvbvs.pipeline.dataset import open_dataset
+
+    cells = map_rows([open_dataset(p) for p in
+                      sorted((project / "results" / "map-cells" / "map").rglob("*.nc"))])
+    assert len(cells) == 3
+    for row in cells:
+        omega = f"{float(row.attrs['omega']):g}"
+        plain = open_analysed(project / f"results/analysed/unbatched/omega{omega}.nc",
+                              MAP_INPUTS)
+        assert sorted(row.data_vars) == sorted(plain.data_vars)
+        for name in plain.variables:
+            np.testing.assert_array_equal(row[name].values, plain[name].values, err_msg=name)
+            assert row[name].dtype == plain[name].dtype, name
+            kept = row[name].attrs.get("ancillary_variables", "").split()
+            assert set(kept) <= set(plain[name].attrs.get("ancillary_variables", "").split())
+            assert all(v in row for v in kept), name  # CF 3.4: only variables the file has
+            attrs = {k: v for k, v in plain[name].attrs.items() if k != "ancillary_variables"}
+            assert sorted(row[name].attrs.keys() - {"ancillary_variables"}) == sorted(attrs)
+            for key, value in attrs.items():
+                np.testing.assert_array_equal(row[name].attrs[key], value, err_msg=name)
 
 
 @pytest.mark.pipeline
@@ -110,8 +133,7 @@ def test_a_new_omega_row_runs_only_its_batch(project):
     write_config(project, config)
     try:
         counts, _ = dry_run_counts(project, "-q", "rules")
-        assert counts == {"simulate_batch": 1, "gather_study": 1, "analyse_study": 1,
-                          "regime_map": 1, "regime_map_figure": 1, "all": 1}
+        assert counts == {"map_cells": 2, "regime_map": 1, "regime_map_figure": 1, "all": 1}
     finally:
         write_config(project, CONFIG)
 
@@ -130,8 +152,8 @@ def test_slurm_profile_groups_jobs_in_a_dry_run(tmp_path):
     # profile's quiet: [rules] leaves out)
     counts, text = dry_run_counts(work, "--profile", str(work / "profiles" / "slurm"),
                                   "--quiet", "host")
-    assert counts["simulate_value"] == 120 and counts["simulate_batch"] == 10
+    assert counts["simulate_value"] == 120 and counts["map_cells"] == 20
     groups = re.findall(r"Group job (\w+)", text)
     assert groups.count("values") == math.ceil(120 / 50)
-    assert groups.count("batches") == math.ceil(10 / 8)
+    assert groups.count("batches") == math.ceil(20 / 8)
     assert not (work / "results").exists()

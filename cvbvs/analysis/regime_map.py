@@ -2,8 +2,8 @@
 Dataset over (omega, parameter), holding per cell the motion type, its period, the largest
 Lyapunov exponent and the integration status -- what a regime map is coloured by.
 
-The per-omega datasets carry the full records; the map keeps only the per-value summaries, so
-a map of 10^4 values is a few hundred kB.
+The map's cells (:mod:`cvbvs.pipeline.mapcells`) keep only the per-value summaries it reads
+(:data:`MAP_INPUTS`), so a map of 10^4 values is a few hundred kB.
 """
 
 from __future__ import annotations
@@ -18,6 +18,40 @@ MAP_VARIABLES = ("motion", "motion_period", "lyapunov_per_period", "lyapunov_con
                  "status", "spectrum_continuous_fraction")
 #: what :func:`regime_map` reads of each analysed dataset (with the gathered one merged in)
 MAP_INPUTS = MAP_VARIABLES + ("displacement_min", "displacement_max")
+
+
+def name_present_ancillaries(ds) -> None:
+    """CF 3.4: a variable's ``ancillary_variables`` name only variables ``ds`` has (a map and
+    its cells keep a few variables of the analysed datasets; the Lyapunov interval, named
+    there, stays behind)."""
+    for v in ds.data_vars:
+        if "ancillary_variables" in ds[v].attrs:
+            kept = [a for a in ds[v].attrs["ancillary_variables"].split() if a in ds]
+            ds[v].attrs["ancillary_variables"] = " ".join(kept)
+            if not kept:
+                del ds[v].attrs["ancillary_variables"]
+
+
+def map_rows(cells) -> list:
+    """The map's rows (one dataset per omega) from its cells' datasets
+    (:mod:`cvbvs.pipeline.mapcells`: one per batch): the batches of an omega joined along
+    the parameter, in its order, their per-value kernel seconds with them."""
+    import xarray as xr
+
+    by_omega: dict[float, list] = {}
+    for ds in cells:
+        by_omega.setdefault(float(ds.attrs["omega"]), []).append(ds)
+    rows = []
+    for parts in by_omega.values():
+        if len(parts) == 1:
+            rows.append(parts[0])
+            continue
+        parameter = parts[0].attrs["parameter"]
+        row = xr.concat(parts, dim=parameter, combine_attrs="override").sortby(parameter)
+        row.attrs["kernel_seconds"] = np.concatenate(
+            [np.atleast_1d(p.attrs.get("kernel_seconds", np.nan)) for p in parts])
+        rows.append(row)
+    return rows
 
 
 def regime_map(datasets) -> "xarray.Dataset":
@@ -46,11 +80,7 @@ def regime_map(datasets) -> "xarray.Dataset":
                                    "dof": ("dof", ordered[0]["dof"].values)})
     for v in keep:
         out[v].attrs.update(ordered[0][v].attrs)
-        if "ancillary_variables" in out[v].attrs:  # CF 3.4: name only variables the map has
-            kept = [a for a in out[v].attrs["ancillary_variables"].split() if a in out]
-            out[v].attrs["ancillary_variables"] = " ".join(kept)
-            if not kept:
-                del out[v].attrs["ancillary_variables"]
+    name_present_ancillaries(out)
     out["amplitude"].attrs.update(long_name="peak-to-peak displacement / L over the dense "
                                             "record", units="1")
     out["omega"].attrs.update(long_name="excitation frequency omega (the profile's "

@@ -103,6 +103,12 @@ def figure_stem(name: str) -> str:
     return f"{RESULTS}/figures/{name}"
 
 
+def map_cells_file(study: str, omega_key: str, batch: str) -> str:
+    """What a regime map reads of one batch of its cells (cvbvs.pipeline.mapcells): the
+    map's only stored record of them."""
+    return f"{omega_file('map-cells', study, omega_key, '')}/{batch}.nc"
+
+
 def map_figure_stem(study: str) -> str:
     return f"{RESULTS}/figures/maps/{study}"
 

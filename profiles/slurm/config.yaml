@@ -6,7 +6,7 @@
 # line).  What the grouping does: a per-value job runs ~0.1-0.5 s of integration after ~0.25 s
 # of start-up, far below what a scheduler should be asked to place, so
 #   * per-value jobs go 50 to a SLURM job (group "values"),
-#   * batch jobs (map rows, continuation chains: 10 s to a few minutes each) 8 to a SLURM job,
+#   * batch jobs (map cells, continuation chains: 10 s to a few minutes each) 8 to a SLURM job,
 #   * the gathering and analysis of one study and omega run in one SLURM job (group
 #     "datasets"; 20 such pairs to a submission).
 # A SLURM job of a group runs its members one after another on one core; `jobs` caps the
@@ -31,6 +31,7 @@ set-resources:
 groups:
   simulate_value: values
   simulate_batch: batches
+  map_cells: batches
   gather_study: datasets
   analyse_study: datasets
 group-components:

@@ -37,20 +37,3 @@ rule table:
         n="[2-5]",
     script:
         "../scripts/make_table.py"
-
-
-rule regime_map:
-    """A study with ``map: true``: its analysed datasets (one per omega) as one 2-D map."""
-    conda:
-        ENV
-    input:
-        analysed=lambda w: study_analysed(w.study),
-        code=MAP_SOURCES,
-    output:
-        paths.map_file("{study}"),
-    log:
-        "logs/maps/{study}.log",
-    wildcard_constraints:
-        study=paths.STUDY_NAME,
-    script:
-        "../scripts/regime_map.py"

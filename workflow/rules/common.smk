@@ -178,7 +178,9 @@ def study_analysed(study):
 
 
 def all_analysed():
-    return sorted({paths.analysed_file(p.study, p.omega_key) for p in POINTS.values()})
+    """The analysed datasets: of every study but the maps (maps.smk stores their cells)."""
+    return sorted({paths.analysed_file(p.study, p.omega_key) for p in POINTS.values()
+                   if not STUDIES[p.study].map})
 
 
 def all_tables():
