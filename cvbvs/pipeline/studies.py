@@ -37,8 +37,13 @@ Nothing here knows about Snakemake; the workflow calls :func:`load_studies` and
 
 from __future__ import annotations
 
+import hashlib
+import json
 import math
+import os
 import pickle
+from contextlib import contextmanager
+from pathlib import Path
 from dataclasses import dataclass, field, replace
 from typing import Any, Mapping
 
@@ -218,12 +223,12 @@ def _grid_values(path: str, grid: Mapping[str, Any], parameter: str) -> tuple:
     return out
 
 
-#: steps_problem's answers in this process, by what it reads of the system: the default
-#: config asks 924 times (every omega of the maps, at both ends of each grid), about half of
-#: them on a system it has seen (fp, the harmonic amplitude, leaves the linearisation and the
-#: step's matrices alone), and each answer costs two matrix exponentials: 2 s of every
-#: Snakemake start before (README "Where the time goes").
-_STEP_CHECKS: dict[bytes, str | None] = {}
+#: steps_problem's answers, by what it reads of the system: the default config asks 924
+#: times (every omega of the maps, at both ends of each grid), 665 of them on distinct
+#: systems (fp, the harmonic amplitude, leaves the linearisation and the step's matrices
+#: alone), and each answer costs two matrix exponentials: seconds of every Snakemake start
+#: (README "Where the time goes"); :func:`step_check_cache` keeps them between runs.
+_STEP_CHECKS: dict[str, str | None] = {}
 
 
 def _steps_problem(system, method: str, steps_per_period: int) -> str | None:
@@ -231,10 +236,52 @@ def _steps_problem(system, method: str, steps_per_period: int) -> str | None:
     system but the harmonic load ``f_dyn`` and the coefficients it was assembled from (the
     check reads neither: the static equilibrium, its linearisation and the step's matrices
     are built from the arrays)."""
-    key = pickle.dumps((replace(system, coeffs=None, f_dyn=None), method, steps_per_period))
+    key = hashlib.sha256(pickle.dumps(
+        (replace(system, coeffs=None, f_dyn=None), method, steps_per_period),
+        protocol=4)).hexdigest()
     if key not in _STEP_CHECKS:
         _STEP_CHECKS[key] = steps_problem(system, method, steps_per_period)
     return _STEP_CHECKS[key]
+
+
+def _numerics_fingerprint() -> str:
+    """The code and the numpy the step checks' answers come from (model/ and solve/)."""
+    import numpy
+
+    root = Path(__file__).resolve().parents[1]
+    digest = hashlib.sha256(numpy.__version__.encode())
+    for path in sorted(p for folder in ("model", "solve") for p in (root / folder).rglob("*")
+                       if p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts):
+        digest.update(str(path.relative_to(root)).encode() + path.read_bytes())
+    return digest.hexdigest()
+
+
+@contextmanager
+def step_check_cache(path):
+    """Within it, the step checks' answers are read from and kept in the JSON file ``path``
+    (the workflow's .snakemake/cvbvs-step-checks.json), under the fingerprint of the code and
+    numpy they come from: a file of another fingerprint, unreadable or absent, counts as
+    empty.  Written atomically, and only when an answer was added."""
+    path = Path(path)
+    fingerprint = _numerics_fingerprint()
+    try:
+        stored = json.loads(path.read_text(encoding="utf-8"))
+        known = stored["checks"] if stored.get("fingerprint") == fingerprint else {}
+    except (OSError, ValueError, KeyError, AttributeError):
+        known = {}
+    _STEP_CHECKS.update(known)
+    try:
+        yield
+    finally:
+        if len(_STEP_CHECKS) > len(known):
+            try:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+                tmp.write_text(json.dumps({"fingerprint": fingerprint,
+                                           "checks": _STEP_CHECKS}), encoding="utf-8")
+                os.replace(tmp, path)
+            except OSError:  # a read-only checkout: the next run checks again
+                pass
 
 
 def load_study(name: str, entry: Mapping[str, Any], global_settings: Mapping[str, Any],

@@ -10,7 +10,7 @@ from cvbvs.paper.vocabulary import TABLE_STUDIES, is_example, is_paper_study
 from cvbvs.pipeline import paths
 from cvbvs.pipeline.config import ConfigError, check_config, load_config
 from cvbvs.pipeline.basins import load_basins
-from cvbvs.pipeline.studies import batch_job
+from cvbvs.pipeline.studies import batch_job, step_check_cache
 from cvbvs.pipeline.figures import PAPER_FIGURES  # the figures and their inputs: no matplotlib
 from cvbvs.solve import aot
 
@@ -25,7 +25,8 @@ try:
     _loaded = load_config(_files, _settings.config)
     config.clear()
     config.update(_loaded)
-    STUDIES = check_config(config)
+    with step_check_cache(".snakemake/cvbvs-step-checks.json"):  # seconds saved per start
+        STUDIES = check_config(config)
     BASINS = {b.name: b for b in load_basins(config, STUDIES)}
 except ConfigError as err:
     sys.exit(f"cvbvs: invalid configuration: {err}")
