@@ -8,6 +8,7 @@ settings:
   dense_periods: 12
   lyapunov: true
   lyapunov_max_periods: 96   # exercises the adaptive Lyapunov run
+  stop: settled              # the default config's path (stop: fixed is the reference)
 studies:
   kbN:
     profile: literal
