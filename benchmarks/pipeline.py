@@ -20,7 +20,11 @@ claims and the book are left out: they do not depend on the stop).  Then value b
 motion label of the settled run must equal the fixed run's, and its Poincare samples lie
 within 1e-9 of each coordinate's range or inside the fixed run's own period-to-period band
 (cvbvs.solve.settle.record_deviation; the smallest coordinates wander by more than 1e-9 of
-their range in the fixed run itself).  Last line: ``RESULT paper_s=<settled wall>
+their range in the fixed run itself).  Then the rest of the settled run (figures, claims, the
+book): ``paper_book_s``.  ``--paper --full`` also runs the whole default config from clean
+(``full_s``, and ``paper_book_ready_s``: when its paper's book, results/book-paper, appeared;
+both nan without ``--full``).  Last line: ``RESULT paper_s=<settled wall> full_s=<whole
+config> paper_book_ready_s=<...> paper_book_s=<...>
 paper_fixed_s=<fixed wall> speedup_vs_fixed=<ratio> disk_mb=<settled results>
 disk_fixed_mb=<fixed results> kernel_ms_per_value=<settled> kernel_fixed_ms_per_value=<fixed>
 label_agreement=<fraction> max_poincare_dev=<max dev / range> max_dev_vs_own_band=<max dev /
@@ -55,8 +59,8 @@ def larger_config(n_values: int) -> dict:
     return {"kernel": "aot", "settings": full["settings"], "studies": {"kbN": kbn}}
 
 
-def prepare(config: dict, where: Path) -> Path:
-    for item in ("Snakefile", "workflow", "cvbvs", "profiles"):
+def prepare(config: dict, where: Path, book: bool = False) -> Path:
+    for item in ("Snakefile", "workflow", "cvbvs", "profiles") + (("book",) if book else ()):
         src = ROOT / item
         if src.is_dir():
             shutil.copytree(src, where / item, ignore=shutil.ignore_patterns("__pycache__"))
@@ -67,12 +71,19 @@ def prepare(config: dict, where: Path) -> Path:
     return where
 
 
+def _snakemake_env(where: Path) -> dict:
+    return {**os.environ, "PYTHONPATH": str(where),
+            "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"}
+
+
+def _snakemake_command(where: Path, *args: str) -> list:
+    return [sys.executable, "-m", "snakemake", "--directory", str(where), "-q", "rules", *args]
+
+
 def snakemake(where: Path, *args: str) -> float:
-    env = {**os.environ, "PYTHONPATH": str(where),
-           "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"}
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "snakemake", "--directory", str(where), "-q",
-                    "rules", *args], cwd=where, env=env, check=True, capture_output=True)
+    subprocess.run(_snakemake_command(where, *args), cwd=where, env=_snakemake_env(where),
+                   check=True, capture_output=True)
     return time.perf_counter() - start
 
 
@@ -110,9 +121,8 @@ def measure(name: str, config: dict) -> dict:
     return out
 
 
-#: the paper's studies of config/config.yaml
-PAPER_ONLY = ["kbN", "mu", "fp", "dx", "convergence", "examples-kbN", "examples-mu",
-              "examples-fp", "examples-dx"]
+#: the paper's studies of config/config.yaml (config/paper.yaml's ``only``)
+PAPER_ONLY = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())["only"]
 #: rules downstream of the analysed datasets and tables, left out of the paper timing
 NOT_TIMED = ["figure", "regime_map_figure", "continuation_figure", "claims", "parameters",
              "book"]
@@ -262,7 +272,42 @@ def compare_paper_values(trim: int | None = None, names: list | None = None) -> 
           f"samples_agree={cmp['samples_agree']:.4f}")
 
 
-def measure_paper(workdir: str | None = None, trim: int | None = None) -> None:
+def full_config(trim: int | None = None) -> dict:
+    """The default config, all of it (``trim``: the first values of each grid)."""
+    config = paper_config("settled", trim)
+    del config["only"]
+    return config
+
+
+def measure_full(trim: int | None = None) -> dict:
+    """The whole default config from clean at -j2, the book included (the compiled kernel
+    excepted): its wall time, when the paper's book appeared, and the disk it used."""
+    with tempfile.TemporaryDirectory() as tmp:
+        where = prepare(full_config(trim), Path(tmp), book=True)
+        snakemake(where, "-j2", kernel_target(where))
+        paper_book = where / "results" / "book-paper" / "_build" / "html" / "index.html"
+        start = time.perf_counter()
+        proc = subprocess.Popen(_snakemake_command(where, "-j2"), cwd=where,
+                                env=_snakemake_env(where), stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE, text=True)
+        book_s = float("nan")
+        while proc.poll() is None:
+            if book_s != book_s and paper_book.is_file():
+                book_s = time.perf_counter() - start
+            time.sleep(0.5)
+        full_s = time.perf_counter() - start
+        if proc.returncode:
+            raise RuntimeError(f"the full run failed: {proc.stderr.read()[-2000:]}")
+        out = {"full_s": full_s, "paper_book_ready_s": book_s,
+               "disk_full_mb": disk_mb(where / "results"),
+               "noop_full_s": snakemake(where, "-j2")}
+    print(f"full     {full_s:.1f} s, the paper's book after {book_s:.1f} s, "
+          f"{out['disk_full_mb']:.0f} MB, no-op rerun {out['noop_full_s']:.1f} s", flush=True)
+    return out
+
+
+def measure_paper(workdir: str | None = None, trim: int | None = None,
+                  full: bool = False) -> None:
     if workdir:
         Path(workdir).mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=workdir) as tmp:
@@ -283,13 +328,19 @@ def measure_paper(workdir: str | None = None, trim: int | None = None) -> None:
             out[f"{stop}_kernel_ms"] = 1e3 * k / jobs
             print(f"{stop:8s} {out[f'{stop}_s']:.1f} s  {out[f'{stop}_mb']:.0f} MB  kernel "
                   f"{out[f'{stop}_kernel_ms']:.1f} ms per value ({jobs} values)", flush=True)
+        # the rest of the paper's run (figures, claims, the book), on the settled tree
+        out["paper_book_s"] = snakemake(runs["settled"], "-j2")
         trees = {stop: where / "results" for stop, where in runs.items()}
         if workdir:  # keep the two results trees for a look
             for stop in runs:
                 trees[stop] = Path(shutil.move(trees[stop], Path(workdir) / f"results-{stop}"))
         cmp = compare_paper(trees["fixed"], trees["settled"])
     print(f"compared {cmp['values']} values; stops of the settled run: {cmp['stops']}")
-    print(f"RESULT paper_s={out['settled_s']:.1f} paper_fixed_s={out['fixed_s']:.1f} "
+    whole = measure_full(trim) if full else {"full_s": float("nan"),
+                                              "paper_book_ready_s": float("nan")}
+    print(f"RESULT paper_s={out['settled_s']:.1f} full_s={whole['full_s']:.1f} "
+          f"paper_book_ready_s={whole['paper_book_ready_s']:.1f} "
+          f"paper_book_s={out['paper_book_s']:.1f} paper_fixed_s={out['fixed_s']:.1f} "
           f"speedup_vs_fixed={out['fixed_s'] / out['settled_s']:.2f} "
           f"disk_mb={out['settled_mb']:.0f} disk_fixed_mb={out['fixed_mb']:.0f} "
           f"kernel_ms_per_value={out['settled_kernel_ms']:.1f} "
@@ -310,6 +361,9 @@ def main() -> None:
                         help="the paper's studies, settled against fixed-length runs")
     parser.add_argument("--workdir", help="--paper: keep the results trees here")
     parser.add_argument("--trim", type=int, help="--paper: the first N values of each grid")
+    parser.add_argument("--full", action="store_true",
+                        help="--paper: also the whole default config from clean (full_s, and "
+                             "when its paper's book appeared; nan without --full)")
     parser.add_argument("--paper-values", action="store_true",
                         help="every value of the paper's studies, settled against fixed, "
                              "simulated in-process (no pipeline): labels, samples, kernel")
@@ -320,7 +374,7 @@ def main() -> None:
         compare_paper_values(args.trim, args.studies)
         return
     if args.paper:
-        measure_paper(args.workdir, args.trim)
+        measure_paper(args.workdir, args.trim, args.full)
         return
     tiny = yaml.safe_load((ROOT / ".test" / "config" / "config.yaml").read_text())
     measure("tiny", tiny)
