@@ -145,12 +145,12 @@ def study_point_files(wildcards):
     return [sim_file(p) for p in omega_points(wildcards)]
 
 
-# Every batch, keyed the way its directory is named.
-BATCHES = {
-    (name, paths.format_number(w), key): points
-    for name, study in STUDIES.items() if study.batched
-    for w in study.omegas for key, points in study.batches(w).items()
-}
+# Every batch, keyed the way its directory is named: its points in run order (POINTS keeps
+# study.points()'s order; built from it, not by building every batched point again).
+BATCHES = {}
+for _p in POINTS.values():
+    if _p.batch:
+        BATCHES.setdefault((_p.study, _p.omega_key, _p.batch), []).append(_p)
 
 
 def batch_of(wildcards):
