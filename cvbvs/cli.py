@@ -337,7 +337,7 @@ def main(argv: list[str] | None = None) -> int:
     from .model.profile import ProfileError
     from .model.yamlfile import YamlFileError
     from .pipeline.config import ConfigError
-    from .pipeline.dataset import OutputError
+    from .pipeline.output import OutputError  # (not .dataset: 12 ms of every job's start-up)
     from .pipeline.jobs import JobError
 
     args = build_parser().parse_args(argv)

@@ -32,6 +32,7 @@ import numpy as np
 
 from .output import OutputError, atomic_write  # noqa: F401  (OutputError: re-exported)
 from .paths import format_number, regenerate_command  # noqa: F401  (format_number: re-exported)
+from .pointfile import run_length
 from ..analysis.lyapunov import CONFIDENCE, summary
 
 DISPLACEMENT_UNITS = "1"  # every length is divided by the beam length L (Eq. 5)
@@ -166,12 +167,6 @@ def point_attributes(result) -> dict[str, Any]:
         **run_length(result),
         **provenance(),
     }
-
-
-def run_length(result) -> dict[str, Any]:
-    """How long a run integrated and why it stopped (point files and attributes)."""
-    return {"periods_integrated": int(result.periods_integrated),
-            "stop_reason": result.stop_reason, "cycle_period": int(result.cycle_period)}
 
 
 def stop_reason_attributes(ds) -> None:

@@ -12,11 +12,17 @@ from typing import Any
 
 import numpy as np
 
-from .dataset import run_length
 from .output import atomic_write
 from .paths import regenerate_command
 
 POINT_ARRAYS = ("poincare", "dense", "poincare_time", "dense_time", "q_static", "log_growth")
+
+
+def run_length(result) -> dict[str, Any]:
+    """How long a run integrated and why it stopped (point files and attributes; here, not
+    in dataset.py, so that a per-value job does not import the NetCDF layout)."""
+    return {"periods_integrated": int(result.periods_integrated),
+            "stop_reason": result.stop_reason, "cycle_period": int(result.cycle_period)}
 
 
 def write_point_npz(result, path: str | os.PathLike, job: str = "", found=None) -> Path:
