@@ -25,6 +25,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from contextlib import nullcontext
 from datetime import datetime
 from pathlib import Path
 
@@ -87,9 +88,11 @@ def job_seconds(log: str) -> dict[str, float]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--configfile", default="config/paper.yaml")
-    ap.add_argument("--keep", help="keep the run's folder here (it is deleted otherwise)")
+    ap.add_argument("--keep", metavar="DIR",
+                    help="run in a new folder under DIR and keep it (else a temporary one)")
     args = ap.parse_args()
-    with tempfile.TemporaryDirectory(dir=args.keep) as tmp:
+    keep = Path(tempfile.mkdtemp(dir=args.keep)) if args.keep else None
+    with (nullcontext(str(keep)) if keep else tempfile.TemporaryDirectory()) as tmp:
         where = Path(tmp)
         for item in ("Snakefile", "workflow", "cvbvs", "profiles", "book", "config"):
             subprocess.run(["cp", "-r", str(ROOT / item), str(where / item)], check=True)

@@ -157,3 +157,39 @@ def test_slurm_profile_groups_jobs_in_a_dry_run(tmp_path):
     assert groups.count("values") == math.ceil(120 / 50)
     assert groups.count("batches") == math.ceil(20 / 8)
     assert not (work / "results").exists()
+
+
+@pytest.mark.pipeline
+def test_the_papers_book_waits_on_the_papers_studies_only(tmp_path):
+    """Results first (issue 12): the paper's book (results/book-paper) needs the paper's
+    studies, their tables, figures and verdicts, and nothing of an extension or a map; the
+    paper's values and results outrank every other job."""
+    work = copy_project(tmp_path, items=("Snakefile", "workflow", "cvbvs", "profiles", "book"))
+    paper = {"profile": "literal", "parameter": "kbN",
+             "grid": {"step": 1.4725e10, "first": 2, "last": 4}, "omegas": [1.95],
+             "fixed": {"mu": 5.3e-2, "fp": 3.1e-2, "b": 0.25, "x0": 0.5}}
+    write_config(work, {**CONFIG, "studies": {"kbN": paper, **CONFIG["studies"]}})
+    counts, _ = dry_run_counts(work, "-q", "rules")
+    assert counts["paper_book"] == 1 and counts["book"] == 1
+    counts, _ = dry_run_counts(work, "results/book-paper/_build/html/index.html", "-q", "rules")
+    assert counts["simulate_value"] == 3  # kbN's three values, not `unbatched`'s twelve
+    assert not {"map_cells", "simulate_batch", "regime_map", "book"} & set(counts), counts
+    assert {"paper_claims", "paper_parameters", "table", "figure"} <= set(counts), counts
+    # priorities: the paper's values above every other simulation, its results above all
+    _, text = dry_run_counts(work, "--quiet", "progress", "--verbose")
+    priority = {}
+    for block in re.split(r"^\[.*\]$", text, flags=re.M):  # a block per job, after its time
+        rule = re.search(r"^(?:local)?rule (\w+):$", block, flags=re.M)
+        if rule:
+            study = re.search(r"wildcards: .*?study=([^,\n]+)", block)
+            value = re.search(r"priority: (\d+)", block)  # (a priority of 0 is not shown)
+            priority.setdefault((rule.group(1), study.group(1) if study else ""), set()).add(
+                int(value.group(1)) if value else 0)
+    assert len(priority[("simulate_value", "kbN")]) == 1  # one priority per rule and study
+    paper_values, = priority[("simulate_value", "kbN")]
+    other_values, = priority[("simulate_value", "unbatched")]
+    cells, = priority[("map_cells", "map")]
+    paper_results, = priority[("gather_study", "kbN")] | priority[("paper_book", "")]
+    other_results, = priority[("gather_study", "unbatched")]
+    assert paper_results > paper_values > other_values > cells
+    assert paper_results > other_results > other_values

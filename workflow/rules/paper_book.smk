@@ -12,7 +12,7 @@ PAPER_FIGURE_NAMES = [name for name in FIGURE_NAMES
 
 
 def paper_book():
-    if PAPER_STUDIES_HERE and len(PAPER_STUDIES_HERE) < len(STUDIES) and all_book():
+    if PAPER_STUDIES_HERE and len(PAPER_STUDIES_HERE) < len(STUDIES) and BOOK_DIR.is_dir():
         return [paths.PAPER_BOOK_HTML]
     return []
 
