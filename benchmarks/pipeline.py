@@ -130,11 +130,15 @@ NOT_TIMED = ["figure", "regime_map_figure", "continuation_figure", "claims", "pa
 
 def paper_config(stop: str, trim: int | None = None) -> dict:
     """The paper's studies with ``stop``; ``trim``: only the first values of each grid (a
-    smoke run)."""
+    smoke run; the example points stay whole: figures draw each of them by name)."""
+    from cvbvs.paper.vocabulary import is_example
+
     full = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     if trim:
-        for study in full["studies"].values():
+        for name, study in full["studies"].items():
             grid = study["grid"]
+            if is_example(name):
+                continue  # a few values each, every one drawn by name in a figure
             if "values" in grid:
                 grid["values"] = grid["values"][:trim]
             elif "step" in grid:
@@ -315,7 +319,7 @@ def measure_paper(workdir: str | None = None, trim: int | None = None,
         for stop in ("fixed", "settled"):
             where = Path(tmp) / stop
             where.mkdir()
-            prepare(paper_config(stop, trim), where)
+            prepare(paper_config(stop, trim), where, book=True)
             runs[stop] = where
         kernel = kernel_target(runs["fixed"])
         compile_s = snakemake(runs["fixed"], "-j2", kernel)
