@@ -1,15 +1,16 @@
 # Configuration, its validation, and the mapping between studies and file names.
+import compileall
 import json
 import os
 import sys
 from importlib.machinery import EXTENSION_SUFFIXES
 from pathlib import Path
 
-from cvbvs.paper.vocabulary import TABLE_STUDIES, is_example
+from cvbvs.paper.vocabulary import TABLE_STUDIES, is_example, is_paper_study
 from cvbvs.pipeline import paths
 from cvbvs.pipeline.config import ConfigError, check_config, load_config
 from cvbvs.pipeline.basins import load_basins
-from cvbvs.pipeline.studies import batch_job
+from cvbvs.pipeline.studies import batch_job, step_check_cache
 from cvbvs.pipeline.figures import PAPER_FIGURES  # the figures and their inputs: no matplotlib
 from cvbvs.solve import aot
 
@@ -24,7 +25,8 @@ try:
     _loaded = load_config(_files, _settings.config)
     config.clear()
     config.update(_loaded)
-    STUDIES = check_config(config)
+    with step_check_cache(".snakemake/cvbvs-step-checks.json"):  # seconds saved per start
+        STUDIES = check_config(config)
     BASINS = {b.name: b for b in load_basins(config, STUDIES)}
 except ConfigError as err:
     sys.exit(f"cvbvs: invalid configuration: {err}")
@@ -53,6 +55,11 @@ PACKAGE = WORKFLOW_DIR / "cvbvs"
 # dependencies: workflow/envs/cvbvs.yaml).
 os.environ["PYTHONPATH"] = os.pathsep.join(
     [os.path.abspath(workflow.basedir)] + [p for p in [os.environ.get("PYTHONPATH")] if p])
+# ... and import it from bytecode compiled once here, not from source in every job: where
+# PYTHONDONTWRITEBYTECODE is set (as on the reference machine) each of ~2 000 per-value jobs
+# compiled ~25 modules afresh, 0.1 s of its 0.3 s start-up (measured, README "Where the time
+# goes").  A file already compiled is only stat'ed; a read-only checkout is left as it is.
+compileall.compile_dir(str(PACKAGE), quiet=2)
 CORE_SOURCES = sorted(
     str(p) for folder in ("model", "solve") for p in (PACKAGE / folder).rglob("*")
     if p.is_file() and p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts
@@ -78,10 +85,20 @@ CORE_FINGERPRINT = paths.CORE_FINGERPRINT
 # The software of every rule, for `snakemake --use-conda` (the same pinned requirements).
 ENV = "../envs/cvbvs.yaml"
 
-# Results first (issue 12): once a study's values are done, its dataset, analysis, tables and
-# figures run before further simulations; per-value simulations (the paper's studies and the
-# extensions) before the batched ones (maps, continuation chains); the book last.
-PRIORITY = {"results": 30, "values": 20, "batches": 0}
+# Results first (issue 12): the paper's studies' values before any other simulation; once a
+# study's values are done, its dataset, analysis, tables and figures (and for the paper's
+# studies the paper's book, paper_book.smk) run before further simulations; the extensions'
+# per-value simulations before the batched ones (maps, continuation chains); the complete
+# book last.  The greedy scheduler (profiles/default) starts the ready jobs of highest
+# priority first; a priority does not pass to a job's inputs, hence the paper's values are
+# raised themselves.
+PRIORITY = {"paper_results": 40, "paper_values": 30, "results": 25, "values": 20, "batches": 0}
+
+
+def priority_of(stage):
+    """A rule's priority for the study of its wildcards: ``stage`` is "results" or "values",
+    raised to the paper's when the study is one of the paper's."""
+    return lambda w: PRIORITY[f"paper_{stage}" if is_paper_study(w.study) else stage]
 
 KERNEL_DIR = paths.KERNEL_DIR
 if config["kernel"] == "aot":
@@ -128,12 +145,12 @@ def study_point_files(wildcards):
     return [sim_file(p) for p in omega_points(wildcards)]
 
 
-# Every batch, keyed the way its directory is named.
-BATCHES = {
-    (name, paths.format_number(w), key): points
-    for name, study in STUDIES.items() if study.batched
-    for w in study.omegas for key, points in study.batches(w).items()
-}
+# Every batch, keyed the way its directory is named: its points in run order (POINTS keeps
+# study.points()'s order; built from it, not by building every batched point again).
+BATCHES = {}
+for _p in POINTS.values():
+    if _p.batch:
+        BATCHES.setdefault((_p.study, _p.omega_key, _p.batch), []).append(_p)
 
 
 def batch_of(wildcards):
@@ -162,7 +179,9 @@ def study_analysed(study):
 
 
 def all_analysed():
-    return sorted({paths.analysed_file(p.study, p.omega_key) for p in POINTS.values()})
+    """The analysed datasets: of every study but the maps (maps.smk stores their cells)."""
+    return sorted({paths.analysed_file(p.study, p.omega_key) for p in POINTS.values()
+                   if not STUDIES[p.study].map})
 
 
 def all_tables():
