@@ -20,15 +20,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..solve.shooting import floquet_multipliers  # noqa: F401  (the one home; re-exported)
+
 #: |Im mu| / |mu| above which a critical pair counts as complex (a Neimark-Sacker point, not
 #: a neutral saddle)
 COMPLEX_PAIR = 1e-6
-
-
-def floquet_multipliers(monodromy: np.ndarray) -> np.ndarray:
-    """Eigenvalues of the monodromy, complex, sorted by modulus, largest first."""
-    mu = np.linalg.eigvals(np.asarray(monodromy, dtype=float)).astype(complex)
-    return mu[np.argsort(-np.abs(mu), kind="stable")]
 
 
 def _signed_product(factors: np.ndarray) -> float:

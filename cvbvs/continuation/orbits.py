@@ -1,15 +1,97 @@
 """The CVBVS entry points: branches of periodic orbits of a profile, in any overridable
-parameter (omega included, where the forcing period itself changes)."""
+parameter (omega included, where the forcing period itself changes).
+
+The family behind them (:class:`OrbitFamily`) rebuilds the system at each parameter value --
+coefficients, assembly, the integrator's matrices -- and evaluates the kernel's own discrete
+stroboscopic map (:class:`cvbvs.solve.shooting.PeriodMap`), so an orbit found here is an
+orbit of the same map the brute-force runs iterate.
+"""
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from typing import Any
 
 import numpy as np
 
+from ..model.dimensionless import OVERRIDABLE, coefficients
+from ..model.profile import ProfileError, load_profile
+from ..model.system import assemble, static_equilibrium
+from ..solve.shooting import PeriodMap, shoot
+from . import amplitude as amp
+from .arclength import switch_at_doubling, trace_branch
 from .branch import BifurcationPoint, Branch, ContinuationSettings
 
 DEFAULT_SETTINGS = ContinuationSettings()
+#: parameters that cannot be continued (integers)
+DISCRETE = ("n_modes",)
+#: period maps kept per family: the point and its two difference-quotient neighbours, and a
+#: few more for the bisection of a bifurcation point
+CACHED_MAPS = 8
+
+
+class OrbitFamily:
+    """The period maps of ``profile`` along ``parameter``, the other overrides fixed."""
+
+    def __init__(self, profile, overrides: dict[str, Any], parameter: str,
+                 settings: ContinuationSettings):
+        if parameter not in OVERRIDABLE or parameter in DISCRETE:
+            allowed = [p for p in OVERRIDABLE if p not in DISCRETE]
+            raise ProfileError(f"continuation.parameter: {parameter!r} cannot be continued "
+                               f"(allowed: {allowed})")
+        if parameter in overrides:
+            raise ProfileError(f"continuation.parameter: {parameter!r} is also among the "
+                               f"fixed overrides")
+        self.profile = load_profile(profile)
+        self.overrides = dict(overrides)
+        self.parameter = parameter
+        self.settings = settings
+        n_modes = self.system_at(None).n_modes
+        self.dim = 2 * (n_modes + 2)
+        self.amplitude_names = tuple(settings.amplitude_of)
+        self.W = amp.measure_matrix(self.amplitude_names, n_modes)
+        self._maps: OrderedDict[float, PeriodMap] = OrderedDict()
+
+    def system_at(self, p: float | None):
+        values = dict(self.overrides)
+        if p is not None:
+            values[self.parameter] = float(p)
+        return assemble(coefficients(self.profile, **values))
+
+    def period_map(self, p: float) -> PeriodMap:
+        p = float(p)
+        if p not in self._maps:
+            s = self.settings
+            self._maps[p] = PeriodMap(self.system_at(p), steps_per_period=s.steps_per_period,
+                                      method=s.method, poincare_phase=s.poincare_phase,
+                                      bound=s.bound)
+            while len(self._maps) > CACHED_MAPS:
+                self._maps.popitem(last=False)
+        self._maps.move_to_end(p)
+        return self._maps[p]
+
+    def amplitude(self, dense: np.ndarray) -> np.ndarray:
+        return amp.half_range(dense, self.W)
+
+    def starting_state(self, p: float, periods: int, z0: np.ndarray | None) -> np.ndarray:
+        """z0, or the state after settings.transient_periods from the static equilibrium,
+        polished by shooting (which the corrector would do too, less guardedly)."""
+        pmap = self.period_map(p)
+        if z0 is None:
+            system = pmap.system
+            z0 = np.zeros(self.dim)
+            z0[:system.m] = static_equilibrium(system)
+            if self.settings.transient_periods:
+                value = pmap(z0, self.settings.transient_periods)
+                if value.status != "ok":
+                    raise ProfileError(f"continuation: the motion from rest at "
+                                       f"{self.parameter} = {p} is unbounded")
+                z0 = value.state
+        z0 = np.asarray(z0, dtype=float)
+        if z0.shape != (self.dim,):
+            raise ProfileError(f"continuation.z0: expected {self.dim} numbers, got {z0.shape}")
+        orbit = shoot(pmap, z0, periods)
+        return orbit.state if orbit.converged else z0
 
 
 def continue_orbits(profile, overrides: dict[str, Any], parameter: str, start: float,
@@ -19,7 +101,12 @@ def continue_orbits(profile, overrides: dict[str, Any], parameter: str, start: f
     (found from ``z0``, or from the static equilibrium after settings.transient_periods),
     traced by pseudo-arclength towards ``stop`` until a parameter bound, max_points, or a
     failure (``Branch.stop_reason``).  ``overrides`` fixes the other parameters."""
-    raise NotImplementedError
+    family = OrbitFamily(profile, overrides, parameter, settings)
+    z = family.starting_state(start, periods, z0)
+    branch = trace_branch(family, parameter, z, start, stop, periods=periods,
+                          settings=settings)
+    branch.overrides = dict(overrides)
+    return branch
 
 
 def switch_branch(profile, overrides: dict[str, Any], parameter: str,
@@ -28,7 +115,10 @@ def switch_branch(profile, overrides: dict[str, Any], parameter: str,
     """The period-2k branch born at the period doubling ``point`` of ``branch`` (a period-k
     branch): started off the point along the critical eigenvector, traced within the
     parameter bounds of ``branch``."""
-    raise NotImplementedError
+    family = OrbitFamily(profile, overrides, parameter, settings)
+    out = switch_at_doubling(family, parameter, point, branch, settings=settings)
+    out.overrides = dict(overrides)
+    return out
 
 
 def frequency_response(profile, overrides: dict[str, Any], omega_start: float,
@@ -37,4 +127,17 @@ def frequency_response(profile, overrides: dict[str, Any], omega_start: float,
     """The period-1 branch in omega from ``omega_start`` to ``omega_stop``, then the
     period-2k branches switched onto at its period doublings (settings.switch_depth deep):
     the main branch first."""
-    raise NotImplementedError
+    main = continue_orbits(profile, overrides, "omega", omega_start, omega_stop,
+                           settings=settings)
+    branches, todo = [main], [(main, 0)]
+    while todo:
+        branch, depth = todo.pop(0)
+        if depth >= settings.switch_depth:
+            continue
+        for point in branch.points:
+            if point.kind == "period-doubling":
+                child = switch_branch(profile, overrides, "omega", point, branch,
+                                      settings=settings)
+                branches.append(child)
+                todo.append((child, depth + 1))
+    return branches

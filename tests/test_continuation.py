@@ -1,0 +1,236 @@
+"""Continuation of periodic orbits (cvbvs.continuation), validated against answers that share
+none of its code: closed forms, first-order harmonic balance, and brute-force sweeps of
+DOP853 runs (tests/periodic_maps.py, Hairer's Fortran code through scipy) that carry the state
+from one grid value to the next, as an experimenter turning a knob would.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.linalg import expm
+
+from cvbvs.continuation import ContinuationSettings
+from cvbvs.continuation.arclength import switch_at_doubling, trace_branch
+from periodic_maps import Duffing, Family
+
+SETTINGS = ContinuationSettings(dense_per_period=32, ds_max=0.05)
+
+
+def brute_force(dmap: Duffing, z, periods: int, samples: int = 16):
+    """(final state, Poincare samples of the last ``samples`` periods, half range of x over
+    the last period) after ``periods`` forcing periods from z."""
+    r = dmap.integrator(z)
+    poincare = []
+    for n in range(1, periods + 1):
+        r.integrate(n * dmap.period)
+        assert r.successful()
+        if n > periods - samples:
+            poincare.append(r.y.copy())
+    last = dmap(r.y, 1, dense_per_period=64).dense
+    return r.y.copy(), np.array(poincare), 0.5 * np.ptp(last[:, 0])
+
+
+def settle(dmap: Duffing, z, max_periods: int, chunk: int = 16):
+    """(final state, last ``chunk`` Poincare samples, their period k) of a brute-force run
+    from z, stopped once :func:`period_of` decides (k = 0: undecided after max_periods)."""
+    r = dmap.integrator(z)
+    scale = np.ptp(dmap(z, 1, dense_per_period=32).dense, axis=0)
+    n, k = 0, 0
+    while n < max_periods and not k:
+        poincare = []
+        for _ in range(chunk):
+            n += 1
+            r.integrate(n * dmap.period)
+            assert r.successful()
+            poincare.append(r.y.copy())
+        poincare = np.array(poincare)
+        k = period_of(poincare, scale)
+    return r.y.copy(), poincare, k
+
+
+def period_of(poincare: np.ndarray, scale: np.ndarray, converged: float = 1e-9,
+              split: float = 1e-5) -> int:
+    """The period k in 1, 2, 4, 8 of the samples, 0 while undecided.
+
+    k is the smallest with P[n] = P[n - k] to ``converged`` x each coordinate's range over
+    the orbit (``scale``), provided every smaller candidate differs by at least ``split`` x
+    the range: a period-1 orbit approached with a multiplier near -1 alternates about it, so
+    its samples repeat after two periods long before they do after one.
+    """
+    d = {k: (np.abs(poincare[k:] - poincare[:-k]) / scale).max() for k in (1, 2, 4, 8)}
+    for k in (1, 2, 4, 8):
+        if d[k] <= converged:
+            return k if all(d[j] >= split for j in (1, 2, 4) if j < k) else 0
+    return 0
+
+
+# --- the linear oscillator: closed forms ------------------------------------------------------
+
+LINEAR = Duffing(delta=0.2, alpha=1.0, beta=0.0, gamma=1.0, omega=0.5)
+
+
+@pytest.fixture(scope="module")
+def linear_branch():
+    return trace_branch(Family(LINEAR, "omega"), "omega", np.zeros(2), 0.5, 2.0, periods=1,
+                        settings=SETTINGS)
+
+
+def linear_response(omega):
+    """x(t) = Re(gamma H e^{i omega t}), H = 1 / (1 - omega^2 + i delta omega)."""
+    return LINEAR.gamma / (1 - omega**2 + 1j * LINEAR.delta * omega)
+
+
+def test_linear_frequency_response_is_the_closed_form(linear_branch):
+    br = linear_branch
+    assert br.stop_reason == "bound" and br.values[0] == 0.5 and br.values[-1] == 2.0
+    assert br.values.size > 20 and not br.points
+    H = linear_response(br.values)
+    exact = np.c_[H.real, (1j * br.values * H).real]  # the orbit's state at t = 0
+    assert np.abs(br.states - exact).max() <= 1e-9 * np.abs(H).max()
+    # the amplitude from the spectrally refined dense record (32 samples a period)
+    assert np.allclose(br.amplitude[:, 0], np.abs(H), rtol=1e-7, atol=0)
+    # it passes the resonance: the peak lies at omega = sqrt(1 - delta^2/2)
+    assert br.values.min() < np.sqrt(1 - LINEAR.delta**2 / 2) < br.values.max()
+
+
+def test_linear_multipliers_are_exp_of_T_eigenvalues(linear_branch):
+    A = np.array([[0.0, 1.0], [-1.0, -LINEAR.delta]])
+    for omega, mu in zip(linear_branch.values[::7], linear_branch.multipliers[::7]):
+        exact = np.linalg.eigvals(expm(A * 2 * np.pi / omega))
+        exact = exact[np.argsort(-np.abs(exact), kind="stable")]
+        assert np.abs(np.sort_complex(mu) - np.sort_complex(exact)).max() <= 1e-8
+    assert linear_branch.stable.all()
+
+
+# --- the hardening Duffing oscillator: folds and harmonic balance --------------------------
+
+HARDENING = Duffing(delta=0.1, alpha=1.0, beta=0.2, gamma=0.3, omega=0.5)
+
+
+@pytest.fixture(scope="module")
+def hardening_branch():
+    z = HARDENING(np.zeros(2), 200).state
+    return trace_branch(Family(HARDENING, "omega"), "omega", z, 0.5, 2.5, periods=1,
+                        settings=SETTINGS)
+
+
+def test_hardening_branch_has_two_folds_and_an_unstable_middle(hardening_branch):
+    br = hardening_branch
+    folds = [p for p in br.points if p.kind == "fold"]
+    assert [p.kind for p in br.points] == ["fold", "fold"]
+    upper, lower = folds  # along the arclength: up the resonance peak, back along the middle
+    assert upper.parameter > lower.parameter
+    for p in folds:
+        assert abs(p.critical - 1) < 1e-6
+    between = slice(upper.index + 1, lower.index + 1)
+    assert not br.stable[between].any()
+    assert br.stable[:upper.index + 1].all() and br.stable[lower.index + 1:].all()
+    assert np.all(np.diff(br.values[:upper.index + 1]) > 0)
+    assert np.all(np.diff(br.values[between]) < 0)
+
+
+def test_folds_agree_with_brute_force_up_and_down_sweeps(hardening_branch):
+    upper, lower = (p.parameter for p in hardening_branch.points)
+    step = 0.01  # the sweeps' resolution
+    grid = np.round(np.arange(1.10, 1.42 + step / 2, step), 10)
+
+    def sweep(values):
+        z, amplitudes = np.zeros(2), []
+        for omega in values:
+            z, _, a = brute_force(HARDENING.with_(omega=float(omega), rtol=1e-10, atol=1e-11),
+                                  z, 150)
+            amplitudes.append(a)
+        return np.array(amplitudes)
+
+    def jump(values, amplitudes):
+        ratio = amplitudes[1:] / amplitudes[:-1]
+        i = np.flatnonzero((ratio > 1.5) | (ratio < 1 / 1.5))
+        assert i.size == 1, (values, amplitudes)
+        return values[i[0]], values[i[0] + 1]
+
+    before, after = jump(grid, sweep(grid))  # up: falls off the upper branch at its fold
+    assert before < upper < after
+    before, after = jump(grid[::-1], sweep(grid[::-1]))  # down: jumps up at the lower fold
+    assert after < lower < before
+
+
+def harmonic_balance(omega, d: Duffing):
+    """First-order harmonic balance, x = A cos(omega t - phi):
+    A^2 [(1 - omega^2 + 3/4 beta A^2)^2 + (delta omega)^2] = gamma^2, the real roots A."""
+    c = 0.75 * d.beta
+    k = d.alpha - omega**2
+    # in u = A^2: c^2 u^3 + 2 c k u^2 + (k^2 + delta^2 omega^2) u - gamma^2 = 0
+    roots = np.roots([c * c, 2 * c * k, k * k + (d.delta * omega) ** 2, -d.gamma**2])
+    u = roots[np.abs(roots.imag) < 1e-12].real
+    return np.sqrt(u[u > 0])
+
+
+def test_small_amplitude_branch_agrees_with_harmonic_balance(hardening_branch):
+    br = hardening_branch
+    checked = 0
+    for omega, a, stable in zip(br.values, br.amplitude[:, 0], br.stable):
+        hb = harmonic_balance(omega, HARDENING)
+        if hb.size != 1 or a > 0.3:
+            continue
+        # what first-order HB leaves out, the third harmonic, beta A^3 / (4 |1 - 9 omega^2|)
+        # to leading order: the difference is that (measured: 0.99992 - 1.014 of it here)
+        neglected = HARDENING.beta * hb[0] ** 3 / (4 * abs(1 - 9 * omega**2))
+        assert abs(a - hb[0]) <= 1.05 * neglected + 1e-10
+        assert abs(a - hb[0]) <= 1e-3 * a
+        checked += 1
+    assert checked >= 10
+
+
+# --- the softening-hardening (double-well) Duffing cascade ---------------------------------
+
+CASCADE = Duffing(delta=0.3, alpha=-1.0, beta=1.0, gamma=0.20, omega=1.2)  # test_analysis_classify
+CASCADE_GRID = np.round(np.arange(0.2000, 0.2900 + 1e-9, 0.0025), 10)
+
+
+@pytest.fixture(scope="module")
+def cascade():
+    """The period-1, -2 and -4 branches of the in-well orbit, in gamma, by branch switching."""
+    family = Family(CASCADE, "gamma")
+    z = CASCADE(np.array([1.0, 0.0]), 200).state
+    branches = [trace_branch(family, "gamma", z, 0.20, 0.30, periods=1, settings=SETTINGS)]
+    for _ in range(2):
+        pd = [p for p in branches[-1].points if p.kind == "period-doubling"][0]
+        branches.append(switch_at_doubling(family, "gamma", pd, branches[-1],
+                                           settings=SETTINGS))
+    return branches
+
+
+@pytest.fixture(scope="module")
+def cascade_sweep():
+    """Brute force up the grid from (1, 0), the state carried over: the period at each value."""
+    z, periods = np.array([1.0, 0.0]), []
+    for gamma in CASCADE_GRID:
+        z, _, k = settle(CASCADE.with_(gamma=float(gamma), rtol=1e-11, atol=1e-12), z, 4000)
+        periods.append(k)
+    return np.array(periods)
+
+
+def test_period_doublings_lie_between_the_brute_force_period_changes(cascade, cascade_sweep):
+    p1, p2, p4 = cascade
+    assert [b.periods for b in cascade] == [1, 2, 4]
+    first = [p for p in p1.points if p.kind == "period-doubling"][0].parameter
+    second = [p for p in p2.points if p.kind == "period-doubling"][0].parameter
+    for k, gamma in ((1, first), (2, second)):
+        i = np.flatnonzero(cascade_sweep == k)[-1]  # the last grid value of period k
+        assert cascade_sweep[i + 1] == 2 * k, cascade_sweep
+        assert CASCADE_GRID[i] < gamma < CASCADE_GRID[i + 1]
+    assert p1.stable[:p1.points[0].index + 1].all() and not p1.stable[-1]
+    assert p2.stable[0] and p2.origin is not None
+
+
+def test_period_two_branch_is_a_brute_force_attractor(cascade):
+    """A point of the switched branch, between the doublings, is the brute-force attractor."""
+    p2 = cascade[1]
+    i = int(np.argmin(np.abs(p2.values - 0.28)))
+    d = CASCADE.with_(gamma=float(p2.values[i]), rtol=1e-11, atol=1e-12)
+    _, poincare, _ = brute_force(d, p2.states[i], 400, samples=4)
+    assert p2.stable[i]
+    scale = np.ptp(d(p2.states[i], 2, dense_per_period=32).dense, axis=0)
+    ends = poincare[-2:, :2]
+    assert min(np.abs(ends - p2.states[i]).max(axis=1) / scale.max()) <= 1e-8
