@@ -48,9 +48,18 @@ cost against the number of modes.
     n = 32, about 10 s there and 16 times that at 64).  As sanity checks: the change of the
     Poincare samples when the step is halved, and the oscillation range of y1.
 
+(d) Continuation of periodic orbits (cvbvs.continuation) at n = 2, literal profile: one
+    continuation step in kbN at the paper's omega = 1.95 (the kbN study's fixed values) with
+    its Floquet multipliers -- Newton iterations per step, map evaluations and forcing periods
+    integrated per iteration, ms per iteration and per step, and the iteration's cost in
+    plain forcing periods (one period of PeriodMap without the Jacobian, timed in the same
+    run, as are one period with it and one map set-up); then the whole frequency-response
+    curve from omega = 0.5 to 20 (goal: under a minute on one core), against the brute-force
+    sweep of settled runs from rest at as many equally spaced omegas (the same run).
+
     python benchmarks/core.py            # full (~4-5 min on the shared 2-core machine)
     python benchmarks/core.py --quick    # smoke run (< 1 min)
-    python benchmarks/core.py --only c   # one part (a or c)
+    python benchmarks/core.py --only c   # one part (a, c or d)
     python benchmarks/core.py --only a --against REV   # step cost against REV's kernel
 
 Last line: ``RESULT us_per_step=<x> speedup_vs_scipy=<y> ...`` with x the etdrk4 microseconds
@@ -58,7 +67,9 @@ per step at n = 2 (minimum over repeats) and y the smallest speedup over the two
 the two vector fields (System.rhs, numba copy), i.e. against the strongest scipy baseline
 found; part (c) adds us_per_step_n64, setup_s_n64 (quadrature) and, at the largest n the
 tensor was run, the ratios tensor / quadrature of the step time and of the set-up, and the
-same step ratio at n = 2 (the paper's studies).
+same step ratio at n = 2 (the paper's studies); part (d) adds cont_ms_per_step,
+cont_iterations_per_step, cont_periods_per_iteration, cont_plain_periods_per_iteration,
+frequency_response_s and frequency_response_over_brute_force.
 """
 
 from __future__ import annotations
@@ -773,15 +784,98 @@ def part_c(quick: bool, struct: dict) -> dict:
     return out
 
 
+# =========================================================================================
+# (d) continuation of periodic orbits
+# =========================================================================================
+
+
+def part_d(quick: bool) -> dict:
+    from cvbvs.continuation import ContinuationSettings, continue_orbits
+    from cvbvs.continuation.orbits import OrbitFamily
+    from cvbvs.solve.shooting import PeriodMap
+
+    print("\n=== (d) continuation of periodic orbits (literal, n = 2) ===")
+    fixed = {"mu": 5.3e-2, "fp": 3.1e-2, "b": 0.25, "x0": 0.5}
+    settings = ContinuationSettings()
+    family = OrbitFamily("literal", {**fixed, "omega": 1.95}, "kbN", settings)
+    system = family.system_at(1.045475e12)
+    pmap = family.period_map(1.045475e12)
+    z = pmap(static_state(system), 100).state
+    repeats = 20 if quick else 200
+    t_plain = _seconds(lambda: pmap(z, 1), repeats)
+    t_jac = _seconds(lambda: pmap(z, 1, jacobian=True, dense_per_period=64), repeats)
+    t_setup = _seconds(lambda: PeriodMap(system), max(5, repeats // 10))
+    print(f"one forcing period: {t_plain * 1e3:.3f} ms plain, {t_jac * 1e3:.3f} ms with the "
+          f"8 x 8 monodromy ({t_jac / t_plain:.1f}x); map set-up {t_setup * 1e3:.2f} ms")
+    continue_orbits("literal", {**fixed, "omega": 1.95}, "kbN", 40 * 1.4725e10,
+                    41 * 1.4725e10, settings=settings)  # warm-up (compilation)
+    best = None
+    for _ in range(2 if quick else 5):
+        br = continue_orbits("literal", {**fixed, "omega": 1.95}, "kbN", 2 * 1.4725e10,
+                             140 * 1.4725e10, settings=settings)
+        if best is None or br.stats["seconds"] < best.stats["seconds"]:
+            best = br
+    st = best.stats
+    steps = len(best) - 1
+    evaluations = st["jacobian_maps"] + st["plain_maps"]
+    iterations = st["jacobian_maps"]  # one evaluation with the monodromy per iteration
+    out = dict(
+        ms_per_step=st["seconds"] / steps * 1e3,
+        iterations_per_step=iterations / steps,
+        periods_per_iteration=st["periods"] / iterations,
+        ms_per_iteration=st["seconds"] / iterations * 1e3,
+        plain_per_iteration=st["seconds"] / iterations / t_plain,
+    )
+    print(f"kbN 2.945e10 .. 2.0615e12 at omega = 1.95: {len(best)} points, "
+          f"{out['ms_per_step']:.1f} ms per step, {out['iterations_per_step']:.2f} Newton "
+          f"evaluations per step (the last at the converged orbit, which gives the "
+          f"multipliers), {evaluations / iterations:.0f} maps and "
+          f"{out['periods_per_iteration']:.0f} forcing periods per iteration (one with the "
+          f"monodromy, two for dG/dp), {out['ms_per_iteration']:.2f} ms per iteration = "
+          f"{out['plain_per_iteration']:.1f} plain forcing periods' worth (integration "
+          f"{(t_jac + 2 * t_plain) / t_plain:.1f}, set-up of three maps "
+          f"{3 * t_setup / t_plain:.1f})")
+
+    t0 = time.perf_counter()
+    fr = continue_orbits("literal", {}, "omega", 0.5, 20.0, settings=settings)
+    out["fr_s"] = time.perf_counter() - t0
+    omegas = np.linspace(0.5, 20.0, len(fr) if not quick else 40)
+    t0 = time.perf_counter()
+    for omega in omegas:
+        run(build_system("literal", omega=float(omega)),
+            RunSettings(stop="settled", transient_periods=200, sampled_periods=200))
+    t_brute = time.perf_counter() - t0
+    if quick:
+        t_brute *= len(fr) / omegas.size
+    out["fr_over_brute"] = out["fr_s"] / t_brute
+    print(f"frequency response omega 0.5 .. 20: {len(fr)} points, {fr.stop_reason}, "
+          f"{len(fr.points)} bifurcation points, {out['fr_s']:.2f} s; brute-force sweep of "
+          f"settled runs from rest at {len(fr)} omegas{' (scaled from 40)' if quick else ''} "
+          f"{t_brute:.2f} s (stable orbits only) -> ratio {out['fr_over_brute']:.2f}")
+    return out
+
+
+def _part_d_result(d: dict) -> str:
+    return (f"cont_ms_per_step={d['ms_per_step']:.3g} "
+            f"cont_iterations_per_step={d['iterations_per_step']:.3g} "
+            f"cont_periods_per_iteration={d['periods_per_iteration']:.3g} "
+            f"cont_plain_periods_per_iteration={d['plain_per_iteration']:.3g} "
+            f"frequency_response_s={d['fr_s']:.3g} "
+            f"frequency_response_over_brute_force={d['fr_over_brute']:.3g}")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="smoke run (< 1 min)")
-    ap.add_argument("--only", choices=("a", "c"), help="run one part")
+    ap.add_argument("--only", choices=("a", "c", "d"), help="run one part")
     ap.add_argument("--against", metavar="REV",
                     help="part (a) also times the kernel of git revision REV, interleaved")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     print(f"cvbvs core benchmark{' (--quick)' if args.quick else ''}; {kernel_info()}")
+    if args.only == "d":
+        print(f"RESULT {_part_d_result(part_d(args.quick))}")
+        return 0
     if args.only == "c":
         c = part_c(args.quick, kernel_structure())
         print(f"RESULT {_part_c_result(c)}")
@@ -794,6 +888,7 @@ def main(argv=None) -> int:
           "===")
     b = [part_b_profile(name, args.quick) for name in ("literal", "diagnostic")]
     c = part_c(args.quick, a["struct"])
+    d = part_d(args.quick)
 
     print("\n=== summary ===")
     print(f"etdrk4 step at n = 2: {a['us_step']:.3f} us (median {a['us_step_med']:.3f}); "
@@ -807,7 +902,7 @@ def main(argv=None) -> int:
     print("speedup_vs_scipy below = the smallest of these (profile and vector field)")
     print(f"total benchmark time {time.perf_counter() - t0:.0f} s")
     print(f"RESULT {_part_a_result(a)} speedup_vs_scipy={honest:.3g} "
-          f"{_part_c_result(c)}")
+          f"{_part_c_result(c)} {_part_d_result(d)}")
     return 0
 
 

@@ -6,6 +6,8 @@ integrated alongside) and a dense record of the orbit.
 
 * :class:`Duffing`: x'' + delta x' + alpha x + beta x^3 = gamma cos(omega t), state (x, x').
   beta = 0 is the linear oscillator, whose monodromy is exactly exp(T A).
+* :class:`VanDerPol`: x'' - eps (1 - x^2) x' + x = gamma cos(omega t): its forced orbit turns
+  stable through a Neimark-Sacker bifurcation (the free limit cycle's torus dies).
 """
 
 from __future__ import annotations
@@ -22,16 +24,12 @@ RTOL = 1e-11
 ATOL = 1e-12
 
 
-@dataclass(frozen=True)
-class Duffing:
-    delta: float
-    alpha: float
-    beta: float
-    gamma: float
-    omega: float
-    rtol: float = RTOL
-    atol: float = ATOL
-    bound: float = 1e3
+class ForcedOscillator:
+    """x'' = a(x, x', t) with a harmonic force: the DOP853 map and its variational equations.
+
+    Subclasses (frozen dataclasses with ``gamma``, ``omega``, ``rtol``, ``atol``, ``bound``)
+    give :meth:`acceleration` and its partial derivatives :meth:`partials`.
+    """
 
     dim = 2
 
@@ -39,19 +37,17 @@ class Duffing:
     def period(self) -> float:
         return 2 * np.pi / self.omega
 
-    def with_(self, **changes) -> "Duffing":
-        return Duffing(**{**self.__dict__, **changes})
+    def with_(self, **changes):
+        return type(self)(**{**self.__dict__, **changes})
 
     def _rhs(self, t, y):
         x, v = y[0], y[1]
-        force = (-self.delta * v - self.alpha * x - self.beta * x * x * x
-                 + self.gamma * math.cos(self.omega * t))
+        a = self.acceleration(x, v) + self.gamma * math.cos(self.omega * t)
         if len(y) == 2:
-            return [v, force]
-        # the variational equations: d/dt J = A(x) J, J row-major after the state
-        k = -self.alpha - 3 * self.beta * x * x
-        return [v, force, y[4], y[5], k * y[2] - self.delta * y[4],
-                k * y[3] - self.delta * y[5]]
+            return [v, a]
+        # the variational equations: d/dt J = [[0, 1], [a_x, a_v]] J, J row-major
+        ax, av = self.partials(x, v)
+        return [v, a, y[4], y[5], ax * y[2] + av * y[4], ax * y[3] + av * y[5]]
 
     def integrator(self, y0, t0: float = 0.0):
         """A DOP853 integrator of the flow (and, for 6 numbers, its Jacobian) from y0."""
@@ -78,19 +74,52 @@ class Duffing:
                                status="ok")
 
 
+@dataclass(frozen=True)
+class Duffing(ForcedOscillator):
+    delta: float
+    alpha: float
+    beta: float
+    gamma: float
+    omega: float
+    rtol: float = RTOL
+    atol: float = ATOL
+    bound: float = 1e3
+
+    def acceleration(self, x, v):
+        return -self.delta * v - self.alpha * x - self.beta * x * x * x
+
+    def partials(self, x, v):
+        return -self.alpha - 3 * self.beta * x * x, -self.delta
+
+
+@dataclass(frozen=True)
+class VanDerPol(ForcedOscillator):
+    eps: float
+    gamma: float
+    omega: float
+    rtol: float = RTOL
+    atol: float = ATOL
+    bound: float = 1e3
+
+    def acceleration(self, x, v):
+        return self.eps * (1 - x * x) * v - x
+
+    def partials(self, x, v):
+        return -2 * self.eps * x * v - 1, self.eps * (1 - x * x)
+
 
 @dataclass(frozen=True)
 class Family:
-    """A family of :class:`Duffing` maps along one of its parameters (the MapFamily of
+    """A family of oscillator maps along one of their parameters (the MapFamily of
     cvbvs.continuation.arclength)."""
 
-    base: Duffing
+    base: ForcedOscillator
     parameter: str
 
     dim = 2
     amplitude_names = ("x",)
 
-    def period_map(self, p: float) -> Duffing:
+    def period_map(self, p: float) -> ForcedOscillator:
         return self.base.with_(**{self.parameter: float(p)})
 
     def amplitude(self, dense):

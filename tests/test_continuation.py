@@ -12,7 +12,7 @@ from scipy.linalg import expm
 
 from cvbvs.continuation import ContinuationSettings
 from cvbvs.continuation.arclength import switch_at_doubling, trace_branch
-from periodic_maps import Duffing, Family
+from periodic_maps import Duffing, Family, VanDerPol
 
 SETTINGS = ContinuationSettings(dense_per_period=32, ds_max=0.05)
 
@@ -234,3 +234,34 @@ def test_period_two_branch_is_a_brute_force_attractor(cascade):
     scale = np.ptp(d(p2.states[i], 2, dense_per_period=32).dense, axis=0)
     ends = poincare[-2:, :2]
     assert min(np.abs(ends - p2.states[i]).max(axis=1) / scale.max()) <= 1e-8
+
+
+# --- the forced van der Pol oscillator: a Neimark-Sacker point ----------------------------
+
+VDP = VanDerPol(eps=0.1, gamma=0.5, omega=1.3)
+VDP_GRID = np.round(np.arange(0.92, 1.04 + 1e-9, 0.04), 10)
+
+
+def test_neimark_sacker_point_lies_where_brute_force_turns_from_torus_to_period_one():
+    """Below the point the forced orbit is unstable, a complex pair outside the unit circle,
+    and the motion stays on the torus of the free oscillation; above, it is the attractor.
+    First-order averaging puts the point where the orbit's amplitude is sqrt(2) (the forced
+    response's amplitude at which the negative damping is quenched, independent of omega)."""
+    start = np.array([VDP.gamma / (1 - VDP.omega**2), 0.0])  # the linear response
+    br = trace_branch(Family(VDP, "gamma"), "gamma", start, 0.5, 1.5, periods=1,
+                      settings=SETTINGS)
+    assert [p.kind for p in br.points] == ["neimark-sacker"]
+    ns = br.points[0]
+    assert abs(abs(ns.critical) - 1) < 1e-6 and abs(ns.critical.imag) > 0.5
+    assert abs(ns.amplitude[0] - np.sqrt(2)) < VDP.eps * 0.1
+    assert not br.stable[:ns.index + 1].any() and br.stable[ns.index + 1:].all()
+    kinds = []
+    for gamma in VDP_GRID:
+        d = VDP.with_(gamma=float(gamma), rtol=1e-10, atol=1e-11)
+        z = d(start, 300).state  # off the unstable orbit, or onto the stable one
+        _, poincare, k = settle(d, z, 3000)
+        spread = np.ptp(poincare[:, 0]) / np.ptp(d(z, 1, dense_per_period=32).dense[:, 0])
+        kinds.append("period-1" if k == 1 else "torus" if spread > 1e-2 else "undecided")
+    i = kinds.index("period-1")
+    assert kinds[:i] == ["torus"] * i and kinds[i:] == ["period-1"] * (len(kinds) - i), kinds
+    assert VDP_GRID[i - 1] < ns.parameter < VDP_GRID[i]

@@ -31,8 +31,35 @@ converged orbit.  Bifurcation points are detected by the sign changes of the tes
 :mod:`.bifurcations` between consecutive points and located by the Illinois (bracketed secant)
 method on the arclength from the earlier point, each trial a corrector onto the branch.
 
-Why our own and not a library (measured on the forced Duffing oscillator of the tests, see
-CHOICE below): see the module constant :data:`CHOICE`.
+Why our own and not a library.  pycont-lite 0.6.0 (the well-kept candidate the issue names:
+matrix-free pseudo-arclength continuation with fold, branch-point and Hopf detection) was
+installed outside the project's environment and run on the hardening Duffing curve of
+tests/test_continuation.py (delta = 0.1, beta = 0.2, gamma = 0.3, omega 0.5 -> 2.5, the same
+DOP853 period map, G(u, p) = P(u; p) - u, tolerance 1e-10, ds 0.01 .. 0.05):
+
+==========================  =====================  =================================
+                            pycont-lite 0.6.0       this module
+==========================  =====================  =================================
+wall time                   48.2 s                  8.4 s (same map, same machine)
+period integrations         20 861 (FD Jacobian-    2 197 (732 with the monodromy,
+                            vector products)        1 465 for dG/dp)
+folds (brute force: 1.33 .. 1.34 and 1.19 .. 1.20)
+                            1.33228, 1.19534        1.332621, 1.193955
+worst residual |P(u) - u|   7.7e-3 (its Newton-     <= 1e-11 x state scale at every
+on the branch               Krylov stops at its     point
+                            rdiff 6.6e-6 floor)
+stability                   one eigenvalue per      every point, from the multipliers
+                            segment, Re < 0 (a
+                            flow's criterion: wrong
+                            for a map at mu < -1)
+period doubling,            not detected (only      located and typed; branch switching
+Neimark-Sacker              folds, branch points,   onto period 2k
+                            Hopf of a flow)
+Jacobian                    finite differences      the kernel's exact monodromy
+                            only, cannot be given
+==========================  =====================  =================================
+
+So the layer is ours, numpy only (no new dependency).
 """
 
 from __future__ import annotations
@@ -50,9 +77,6 @@ from .branch import BifurcationPoint, Branch, ContinuationSettings
 GROW = 1.5  #: step growth after an easy corrector
 SHRINK = 0.5  #: step reduction after a hard one, or a failed step
 LOCATION_MAX_TRIALS = 60  #: correctors spent locating one bifurcation point at most
-
-CHOICE = ""  # filled in below by the measurement (module docstring of the package)
-
 
 class PeriodMapLike(Protocol):
     dim: int

@@ -53,7 +53,7 @@ class ContinuationSettings:
     bound: float = 1.0  #: |displacement|/L beyond which a map evaluation is "unbounded"
     #: a bifurcation point is located until its arclength bracket is at most this (scaled
     #: units): the parameter is then known to location_tol x |stop - start| or better
-    location_tol: float = 1e-7
+    location_tol: float = 1e-9
     #: relative step of the central difference dG/dp = (P(z; p+dp) - P(z; p-dp)) / 2 dp, with
     #: dp = fd_step x max(|p|, |stop - start|); eps^(1/3) balances truncation and rounding
     fd_step: float = 6e-6

@@ -60,7 +60,10 @@ class PeriodMap:
 
     def __init__(self, system, *, steps_per_period: int = 512, method: str = "etdrk4",
                  poincare_phase: float = 0.0, bound: float = 1.0):
-        problem = steps_problem(system, method, steps_per_period)
+        # the step check reuses the stepper the map integrates with, as simulate.run does
+        # (built twice before: 2/3 of a map's set-up, which continuation pays per evaluation)
+        stepper = Stepper.build(system, system.period / steps_per_period, method)
+        problem = steps_problem(system, method, steps_per_period, stepper)
         if problem:
             raise ProfileError(f"settings.steps_per_period: {problem}")
         self.system = system
@@ -70,7 +73,7 @@ class PeriodMap:
         self.period = float(system.period)
         self.dim = 2 * system.m
         self.tau0 = poincare_phase * self.period
-        self.stepper = Stepper.build(system, self.period / steps_per_period, method)
+        self.stepper = stepper
         self.arrays = kernel_arguments(system)
         self.periods_integrated = 0  #: cost so far: periods of state integration
         self.tangent_periods = 0  #: ... and of tangent columns (dim per Jacobian period)
