@@ -265,3 +265,15 @@ def test_neimark_sacker_point_lies_where_brute_force_turns_from_torus_to_period_
     i = kinds.index("period-1")
     assert kinds[:i] == ["torus"] * i and kinds[i:] == ["period-1"] * (len(kinds) - i), kinds
     assert VDP_GRID[i - 1] < ns.parameter < VDP_GRID[i]
+
+
+def test_branch_point_test_tells_a_crossing_branch_from_a_fold():
+    """At a singular M - I: G_lam in its range (another branch crosses) or not (a fold)."""
+    from cvbvs.continuation.bifurcations import is_branch_point
+
+    rng = np.random.default_rng(3)
+    Q, _ = np.linalg.qr(rng.standard_normal((4, 4)))
+    M = np.eye(4) + Q @ np.diag([0.0, -0.5, -0.9, 0.3]) @ Q.T  # multiplier exactly +1
+    in_range = (M - np.eye(4)) @ rng.standard_normal(4)
+    assert is_branch_point(M, in_range)
+    assert not is_branch_point(M, in_range + 0.5 * np.linalg.norm(in_range) * Q[:, 0])

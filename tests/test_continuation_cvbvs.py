@@ -71,3 +71,31 @@ def test_settings_name_the_bad_field():
         ContinuationSettings(ds_max=-1)
     with pytest.raises(ProfileError, match="continuation.dense_per_period"):
         ContinuationSettings(dense_per_period=100)
+
+
+@pytest.mark.slow
+def test_frequency_response_switches_onto_the_period_two_branch():
+    """Diagnostic profile (rich dynamics): the period-1 branch from omega = 0.5 pi^2 has period
+    doublings; the switched branch holds period-2 orbits of the kernel's map that long
+    brute-force runs stay on where they are stable."""
+    from cvbvs.continuation import frequency_response
+
+    settings = ContinuationSettings(transient_periods=1500)
+    branches = frequency_response("diagnostic", {"kbN": 1.0e11}, 0.5, 0.535,
+                                  settings=settings)
+    main, children = branches[0], branches[1:]
+    doublings = [p for p in main.points if p.kind == "period-doubling"]
+    assert doublings and len(children) == len(doublings)
+    for child, pd in zip(children, doublings):
+        assert child.periods == 2 and child.origin is pd
+        assert abs(pd.critical + 1) < 1e-6
+    p2 = children[0]
+    stable = np.flatnonzero(p2.stable)
+    assert stable.size
+    j = int(stable[stable.size // 2])
+    run = simulate("diagnostic", kbN=1.0e11, omega=float(p2.values[j]), initial="given",
+                   initial_state=tuple(p2.states[j]), transient_periods=400,
+                   sampled_periods=4, dense_per_period=64)
+    tol = tolerance(run.dense, 1e-9)
+    assert np.all(np.abs(run.poincare[0] - p2.states[j]) <= tol)  # period 2: back after 400
+    assert np.any(np.abs(run.poincare[1] - p2.states[j]) > 1e3 * tol)  # and not after 401

@@ -77,6 +77,8 @@ from .branch import BifurcationPoint, Branch, ContinuationSettings
 GROW = 1.5  #: step growth after an easy corrector
 SHRINK = 0.5  #: step reduction after a hard one, or a failed step
 LOCATION_MAX_TRIALS = 60  #: correctors spent locating one bifurcation point at most
+#: a corrector's iterates may stray this many step lengths from the predicted point
+STRAY = 2.0
 
 class PeriodMapLike(Protocol):
     dim: int
@@ -114,6 +116,10 @@ class Point:
     @property
     def lam(self) -> float:
         return float(self.x[-1])
+
+
+class ContinuationError(RuntimeError):
+    """No branch could be started (no orbit converged at the start, or off a bifurcation)."""
 
 
 class Failure(Exception):
@@ -161,9 +167,12 @@ class Tracer:
 
     # --- evaluations ------------------------------------------------------------------------
     def _map(self, z, p, jacobian, dense):
-        value = self.family.period_map(p)(z, self.k, jacobian=jacobian,
-                                          dense_per_period=self.settings.dense_per_period
-                                          if dense else 0)
+        try:
+            pmap = self.family.period_map(p)
+        except ValueError:  # a corrector strayed out of the parameter's range (omega < 0)
+            raise Failure("newton") from None
+        value = pmap(z, self.k, jacobian=jacobian,
+                     dense_per_period=self.settings.dense_per_period if dense else 0)
         if jacobian:
             self.count.jacobian_maps += 1
         else:
@@ -195,13 +204,15 @@ class Tracer:
         return (up - down) / (2 * self.dp) * self.range / self.scale
 
     def correct(self, x_pred: np.ndarray, normal: np.ndarray, *,
-                fixed_parameter: bool = False) -> Point:
+                fixed_parameter: bool = False, radius: float = np.inf) -> Point:
         """Newton's method on G = 0 and normal . (x - x_pred) = 0.
 
         dG/dlam is evaluated afresh at every iterate (a chord that kept the previous point's
         column needed more iterations to reach newton_tol than the two maps it saved: on the
         Duffing test curve 9 758 periods for 1 889 points against 2 197 for 224); with
         ``fixed_parameter`` (normal = e_lam: lam never moves) only at the converged point.
+        An iterate farther than ``radius`` from x_pred has left for another branch (or no
+        branch): the corrector fails, so that the step is halved.
         """
         s = self.settings
         x = x_pred.copy()
@@ -227,6 +238,8 @@ class Tracer:
             try:
                 x = x + np.linalg.solve(A, rhs)
             except np.linalg.LinAlgError:
+                break
+            if np.linalg.norm(x - x_pred) > radius:
                 break
         raise Failure("newton")
 
@@ -261,7 +274,7 @@ class Tracer:
 
     def step(self, a: Point, ds: float) -> Point:
         x_pred = a.x + ds * a.tangent
-        b = self.correct(x_pred, a.tangent)
+        b = self.correct(x_pred, a.tangent, radius=STRAY * ds)
         b.tangent = self.tangent(b, a.tangent)
         return b
 
@@ -276,19 +289,24 @@ class Tracer:
         reason = "max_points"
         while len(points) < s.max_points:
             a = points[-1]
-            b = None
+            b, failure = None, "ds_min"
             while b is None:
                 try:
                     b = self.step(a, ds)
-                    if b.tangent @ a.tangent < cos_turn and ds > s.ds_min:
+                    turn = float(b.tangent @ a.tangent)
+                    # a turn too sharp is retried shorter; at ds_min it is taken, unless
+                    # the tangent reversed (the corrector fell back onto the branch
+                    # behind, which would retrace it)
+                    if turn < cos_turn and (ds > s.ds_min or turn <= 0.0):
                         b = None
                 except Failure as err:
-                    if ds <= s.ds_min:
-                        reason = "unbounded" if err.reason == "unbounded" else "ds_min"
-                        break
+                    failure = "unbounded" if err.reason == "unbounded" else "ds_min"
                 if b is None:
+                    if ds <= s.ds_min:
+                        break
                     ds = max(ds * SHRINK, s.ds_min)
             if b is None:
+                reason = failure
                 break
             at_bound = b.lam > 1.0 or b.lam < 0.0
             if at_bound:
@@ -344,7 +362,7 @@ class Tracer:
     def point_at(self, a: Point, sigma: float) -> Point:
         """The branch point whose projection on a's tangent is sigma from a."""
         x_pred = a.x + sigma * a.tangent
-        p = self.correct(x_pred, a.tangent)
+        p = self.correct(x_pred, a.tangent, radius=STRAY * max(sigma, self.settings.ds_min))
         p.tangent = self.tangent(p, a.tangent)
         return p
 
@@ -384,6 +402,8 @@ class Tracer:
     def located_point(self, kind, a, b, index, arclength_a) -> BifurcationPoint | None:
         point, sigma = self.locate(kind, a, b)
         mu = point.mu
+        if kind == "fold" and bif.is_branch_point(point.monodromy, point.g_lam):
+            kind = "branch-point"  # a pitchfork passed along its asymmetric branch
         if kind == "neimark-sacker" and not bif.is_complex_crossing(mu):
             return None  # a neutral saddle: a real pair with product 1, no bifurcation
         c = bif.critical(kind, mu)
@@ -420,7 +440,12 @@ def trace_branch(family: MapFamily, name: str, z0: np.ndarray, start: float, sto
                  periods: int, settings: ContinuationSettings) -> Branch:
     """The branch of period-``periods`` fixed points through the one near z0 at start."""
     tracer = Tracer(family, periods, start, stop, settings)
-    first = tracer.first_point(np.asarray(z0, dtype=float))
+    try:
+        first = tracer.first_point(np.asarray(z0, dtype=float))
+    except Failure as err:
+        raise ContinuationError(f"continuation: no period-{periods} orbit converged at "
+                                f"{name} = {start} from the start given ({err.reason})") \
+            from None
     return tracer.branch(name, *tracer.trace(first))
 
 
@@ -441,7 +466,13 @@ def switch_at_doubling(family: MapFamily, name: str, point: BifurcationPoint,
     v = np.append(np.real(point.eigenvector) / tracer.scale, 0.0)
     v /= np.linalg.norm(v)
     x_star = tracer.x_of(point.state, point.parameter)
-    first = tracer.correct(x_star + settings.switch_offset * v, v)
+    try:
+        first = tracer.correct(x_star + settings.switch_offset * v, v,
+                               radius=STRAY * settings.switch_offset)
+    except Failure as err:
+        raise ContinuationError(f"switch_branch: no period-{tracer.k} orbit off the period "
+                                f"doubling at {name} = {point.parameter} ({err.reason})") \
+            from None
     first.tangent = tracer.tangent(first, v)
     out = tracer.branch(name, *tracer.trace(first))
     out.origin = point

@@ -4,8 +4,12 @@ At a fixed point of the period-k map P^k with monodromy M (multipliers mu_i):
 
 * ``fold`` / ``branch-point``: a real multiplier through +1, i.e. det(M - I) changes sign.
   Along the arclength a fold also turns the parameter back -- the parameter component of the
-  tangent changes sign -- which a branch point (symmetry breaking, transcritical) does not;
-  that component is the fold's test function.
+  tangent changes sign -- which a branch point (symmetry breaking, transcritical) crossed along
+  the branch that goes on does not; that component is the fold's test function.  A branch
+  followed *through* a pitchfork along its asymmetric branch, onto the mirror image, turns the
+  parameter back too: there another branch crosses, G_lam lies in the range of G_z = M - I,
+  and the point is a branch point (:func:`is_branch_point`).  The CVBVS with no static loads
+  (the diagnostic profile) has that symmetry, z -> -z half a period later.
 * ``period-doubling``: a real multiplier through -1, det(M + I) changes sign.
 * ``neimark-sacker``: a complex pair through |mu| = 1, i.e. mu_i mu_j = 1 for a conjugate pair:
   prod_{i<j} (mu_i mu_j - 1) (the determinant of the bialternate product M (.) M - I)
@@ -67,6 +71,22 @@ def is_complex_crossing(mu: np.ndarray) -> bool:
     """Whether the pair nearest the unit circle is a complex pair (a Neimark-Sacker point)."""
     k = critical("neimark-sacker", mu)
     return bool(abs(mu[k].imag) > COMPLEX_PAIR * abs(mu[k]))
+
+
+#: |psi . G_lam| / |G_lam| below which a located turning point is a branch point (psi: the
+#: left null vector of M - I).  Measured on the diagnostic profile's frequency response
+#: (kbN = 1e11, omega 0.5 .. 3): 0.18 and 0.093 at its two folds, 6.1e-4 where it passes a
+#: pitchfork onto the mirror image of its orbit (the states before and after are mirror
+#: images to 1e-15) -- not 0 there because the central difference of G_lam errs by about
+#: (dp / resonance width)^2 on a lightly damped resonance
+BRANCH_POINT = 1e-2
+
+
+def is_branch_point(monodromy: np.ndarray, g_lam: np.ndarray) -> bool:
+    """Whether G_lam lies in the range of M - I at a (located) singular point."""
+    u, _, _ = np.linalg.svd(monodromy - np.eye(monodromy.shape[0]))
+    psi = u[:, -1]
+    return bool(abs(psi @ g_lam) <= BRANCH_POINT * np.linalg.norm(g_lam))
 
 
 def stable(mu: np.ndarray) -> bool:
