@@ -60,10 +60,13 @@ def test_omega_branches_meet_the_paper_omegas_at_the_attractors():
     ("n_modes", {}, "cannot be continued"),
     ("speed", {}, "cannot be continued"),
     ("kbN", {"kbN": 1e12}, "also among the fixed"),
+    ("b", {"dx": 0.1}, "over-determine"),
+    ("fp", {}, "fp: must be a finite number >= 0"),
 ])
 def test_refuses_a_parameter_it_cannot_continue(parameter, overrides, message):
     with pytest.raises(ProfileError, match=message):
-        continue_orbits("literal", overrides, parameter, 1.0, 2.0, settings=SETTINGS)
+        continue_orbits("literal", overrides, parameter, 0.5 if parameter == "b" else -1.0,
+                        0.6 if parameter == "b" else 2.0, settings=SETTINGS)
 
 
 def test_settings_name_the_bad_field():

@@ -102,6 +102,8 @@ def continue_orbits(profile, overrides: dict[str, Any], parameter: str, start: f
     traced by pseudo-arclength towards ``stop`` until a parameter bound, max_points, or a
     failure (``Branch.stop_reason``).  ``overrides`` fixes the other parameters."""
     family = OrbitFamily(profile, overrides, parameter, settings)
+    for value in (start, stop):  # a bad value or clash is named here, not met as a failure
+        family.system_at(value)
     z = family.starting_state(start, periods, z0)
     branch = trace_branch(family, parameter, z, start, stop, periods=periods,
                           settings=settings)
