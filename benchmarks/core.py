@@ -48,6 +48,15 @@ cost against the number of modes.
     n = 32, about 10 s there and 16 times that at 64).  As sanity checks: the change of the
     Poincare samples when the step is halved, and the oscillation range of y1.
 
+(s) Shooting (cvbvs.solve.shooting): on the literal profile (omega = 1.95) and the diagnostic
+    profile at n = 2, interleaved rounds of one forcing period of the plain map, of the map
+    with one renormalised tangent (a settled run's Lyapunov path), and of the map with its
+    whole Jacobian (2m tangent columns: the monodromy), and one Newton iteration as shoot
+    makes it (the Jacobian period with its dense record for the tolerance, the linear solve,
+    the eigenvalues), minimum of the rounds.  Printed: microseconds per step of each, and a
+    Newton iteration in ms and in plain periods' worth.  With ``--against REV`` the tangent
+    period is also timed with REV's kernel (the single-tangent path must not have slowed).
+
 (d) Continuation of periodic orbits (cvbvs.continuation) at n = 2, literal profile: one
     continuation step in kbN at the paper's omega = 1.95 (the kbN study's fixed values) with
     its Floquet multipliers -- Newton iterations per step, map evaluations and forcing periods
@@ -59,15 +68,18 @@ cost against the number of modes.
 
     python benchmarks/core.py            # full (~4-5 min on the shared 2-core machine)
     python benchmarks/core.py --quick    # smoke run (< 1 min)
-    python benchmarks/core.py --only c   # one part (a, c or d)
+    python benchmarks/core.py --only c   # one part (a, c, s or d)
     python benchmarks/core.py --only a --against REV   # step cost against REV's kernel
+    python benchmarks/core.py --only s --against REV   # shooting; tangent step against REV
 
 Last line: ``RESULT us_per_step=<x> speedup_vs_scipy=<y> ...`` with x the etdrk4 microseconds
 per step at n = 2 (minimum over repeats) and y the smallest speedup over the two profiles and
 the two vector fields (System.rhs, numba copy), i.e. against the strongest scipy baseline
 found; part (c) adds us_per_step_n64, setup_s_n64 (quadrature) and, at the largest n the
 tensor was run, the ratios tensor / quadrature of the step time and of the set-up, and the
-same step ratio at n = 2 (the paper's studies); part (d) adds cont_ms_per_step,
+same step ratio at n = 2 (the paper's studies); part (s) adds newton_ms_literal,
+newton_periods_literal (a Newton iteration in plain periods' worth) and jacobian_over_plain
+(per step), and with --against tangent_step_over_REV; part (d) adds cont_ms_per_step,
 cont_iterations_per_step, cont_periods_per_iteration, cont_plain_periods_per_iteration,
 frequency_response_s and frequency_response_over_brute_force.
 """
@@ -785,6 +797,98 @@ def part_c(quick: bool, struct: dict) -> dict:
 
 
 # =========================================================================================
+# (s) shooting: a Newton iteration on the period-1 map, with the monodromy matrix
+# =========================================================================================
+
+
+def part_s(quick: bool, against: str | None = None) -> dict:
+    import numpy.linalg as la
+
+    from cvbvs.solve.integrate import Record, Tangent, advance
+    from cvbvs.solve.shooting import RANGE_SAMPLES_PER_PERIOD, PeriodMap, floquet_multipliers
+    from cvbvs.solve.simulate import simulate
+
+    print("\n=== (s) shooting: one Newton iteration on the period-1 map (n = 2) ===")
+    reps = 3 if quick else 9
+    periods = 20 if quick else 100
+    out = {"against": against}
+    old = kernel_from_git(against) if against else None
+    for name, kw in (("literal", {"omega": 1.95}), ("diagnostic", {})):
+        start = simulate(name, transient_periods=20, sampled_periods=1, **kw)
+        pm = PeriodMap(start.system)
+        z0, spp, dim = start.final_state, pm.steps_per_period, pm.dim
+
+        def plain():
+            t = time.perf_counter()
+            pm(z0, periods)
+            return (time.perf_counter() - t) / (periods * spp) * 1e6
+
+        def jacobian():
+            t = time.perf_counter()
+            pm(z0, periods, jacobian=True)
+            return (time.perf_counter() - t) / (periods * spp) * 1e6
+
+        def tangent(kernel=None):
+            def timed():
+                z = z0.copy()
+                tg = Tangent(np.ones(dim) / np.sqrt(dim), 0, spp, np.zeros(periods))
+                info = np.zeros(2, dtype=np.int64)
+                t = time.perf_counter()
+                advance(z, 0, periods * spp, pm.stepper, pm.tau0, pm.system.omega_tau,
+                        pm.arrays, Record.nothing(dim), tg, pm.bound, info)
+                return (time.perf_counter() - t) / (periods * spp) * 1e6
+            if kernel is None:
+                return timed
+            return lambda: _swapped_call(kernel, timed)
+
+        def newton():
+            t = time.perf_counter()
+            v = pm(z0, 1, jacobian=True, dense_per_period=RANGE_SAMPLES_PER_PERIOD)
+            la.solve(v.jacobian - np.eye(dim), z0 - v.state)
+            floquet_multipliers(v.jacobian)
+            return (time.perf_counter() - t) * 1e3
+
+        runs = {"plain": plain, "tangent": tangent(), "jacobian": jacobian, "newton": newton}
+        if old is not None:
+            runs[f"tangent@{against}"] = tangent(old)
+        for f in runs.values():
+            f()  # warm-up: compilation / cache loading
+        times = {k: [] for k in runs}
+        for _ in range(reps):
+            for k, f in runs.items():
+                times[k].append(f())
+        best = {k: min(v) for k, v in times.items()}
+        period_ms = best["plain"] * spp / 1e3
+        print(f"{name:>10}: us per step (min of {reps}): plain {best['plain']:.3f}, one tangent "
+              f"{best['tangent']:.3f}, Jacobian ({dim} columns) {best['jacobian']:.3f} "
+              f"({best['jacobian'] / best['plain']:.1f}x plain); Newton iteration "
+              f"{best['newton']:.2f} ms = {best['newton'] / period_ms:.1f} plain periods")
+        if old is not None:
+            ratio = best["tangent"] / best[f"tangent@{against}"]
+            print(f"{'':>10}  one tangent with the kernel of {against}: "
+                  f"{best[f'tangent@{against}']:.3f} us per step (now / then {ratio:.3f})")
+            out[f"tangent_ratio_{name}"] = ratio
+        out[name] = dict(best, newton_periods=best["newton"] / period_ms)
+    return out
+
+
+def _swapped_call(kernel, timed):
+    with kernel_swapped(kernel):
+        return timed()
+
+
+def _part_s_result(s: dict) -> str:
+    lit = s["literal"]
+    out = (f"newton_ms_literal={lit['newton']:.3g} "
+           f"newton_periods_literal={lit['newton_periods']:.3g} "
+           f"jacobian_over_plain={lit['jacobian'] / lit['plain']:.3g}")
+    if s["against"]:
+        worst = max(s["tangent_ratio_literal"], s["tangent_ratio_diagnostic"])
+        out += f" tangent_step_over_{s['against']}={worst:.3g}"
+    return out
+
+
+# =========================================================================================
 # (d) continuation of periodic orbits
 # =========================================================================================
 
@@ -792,7 +896,6 @@ def part_c(quick: bool, struct: dict) -> dict:
 def part_d(quick: bool) -> dict:
     from cvbvs.continuation import ContinuationSettings, continue_orbits
     from cvbvs.continuation.orbits import OrbitFamily
-    from cvbvs.solve.shooting import PeriodMap
 
     print("\n=== (d) continuation of periodic orbits (literal, n = 2) ===")
     fixed = {"mu": 5.3e-2, "fp": 3.1e-2, "b": 0.25, "x0": 0.5}
@@ -804,7 +907,11 @@ def part_d(quick: bool) -> dict:
     repeats = 20 if quick else 200
     t_plain = _seconds(lambda: pmap(z, 1), repeats)
     t_jac = _seconds(lambda: pmap(z, 1, jacobian=True, dense_per_period=64), repeats)
-    t_setup = _seconds(lambda: PeriodMap(system), max(5, repeats // 10))
+    def fresh_map():  # what continuation pays per map: coefficients, assembly, stepper, check
+        family._maps.clear()
+        family.period_map(1.045475e12)
+
+    t_setup = _seconds(fresh_map, max(5, repeats // 10))
     print(f"one forcing period: {t_plain * 1e3:.3f} ms plain, {t_jac * 1e3:.3f} ms with the "
           f"8 x 8 monodromy ({t_jac / t_plain:.1f}x); map set-up {t_setup * 1e3:.2f} ms")
     continue_orbits("literal", {**fixed, "omega": 1.95}, "kbN", 40 * 1.4725e10,
@@ -867,18 +974,21 @@ def _part_d_result(d: dict) -> str:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="smoke run (< 1 min)")
-    ap.add_argument("--only", choices=("a", "c", "d"), help="run one part")
+    ap.add_argument("--only", choices=("a", "c", "s", "d"), help="run one part")
     ap.add_argument("--against", metavar="REV",
                     help="part (a) also times the kernel of git revision REV, interleaved")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     print(f"cvbvs core benchmark{' (--quick)' if args.quick else ''}; {kernel_info()}")
-    if args.only == "d":
-        print(f"RESULT {_part_d_result(part_d(args.quick))}")
-        return 0
     if args.only == "c":
         c = part_c(args.quick, kernel_structure())
         print(f"RESULT {_part_c_result(c)}")
+        return 0
+    if args.only == "s":
+        print(f"RESULT {_part_s_result(part_s(args.quick, args.against))}")
+        return 0
+    if args.only == "d":
+        print(f"RESULT {_part_d_result(part_d(args.quick))}")
         return 0
     a = part_a(args.quick, args.against)
     if args.only == "a":
@@ -888,6 +998,7 @@ def main(argv=None) -> int:
           "===")
     b = [part_b_profile(name, args.quick) for name in ("literal", "diagnostic")]
     c = part_c(args.quick, a["struct"])
+    sh = part_s(args.quick)
     d = part_d(args.quick)
 
     print("\n=== summary ===")
@@ -902,7 +1013,7 @@ def main(argv=None) -> int:
     print("speedup_vs_scipy below = the smallest of these (profile and vector field)")
     print(f"total benchmark time {time.perf_counter() - t0:.0f} s")
     print(f"RESULT {_part_a_result(a)} speedup_vs_scipy={honest:.3g} "
-          f"{_part_c_result(c)} {_part_d_result(d)}")
+          f"{_part_c_result(c)} {_part_s_result(sh)} {_part_d_result(d)}")
     return 0
 
 
