@@ -12,7 +12,7 @@ integrated alongside) and a dense record of the orbit.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from types import SimpleNamespace
 
 import numpy as np
@@ -24,12 +24,18 @@ RTOL = 1e-11
 ATOL = 1e-12
 
 
+@dataclass(frozen=True)
 class ForcedOscillator:
-    """x'' = a(x, x', t) with a harmonic force: the DOP853 map and its variational equations.
+    """x'' = a(x, x') + gamma cos(omega t): the DOP853 map and its variational equations.
 
-    Subclasses (frozen dataclasses with ``gamma``, ``omega``, ``rtol``, ``atol``, ``bound``)
-    give :meth:`acceleration` and its partial derivatives :meth:`partials`.
+    Subclasses give :meth:`acceleration` and its partial derivatives :meth:`partials`.
     """
+
+    gamma: float
+    omega: float
+    rtol: float = field(default=RTOL, kw_only=True)
+    atol: float = field(default=ATOL, kw_only=True)
+    bound: float = field(default=1e3, kw_only=True)
 
     dim = 2
 
@@ -79,11 +85,6 @@ class Duffing(ForcedOscillator):
     delta: float
     alpha: float
     beta: float
-    gamma: float
-    omega: float
-    rtol: float = RTOL
-    atol: float = ATOL
-    bound: float = 1e3
 
     def acceleration(self, x, v):
         return -self.delta * v - self.alpha * x - self.beta * x * x * x
@@ -95,11 +96,6 @@ class Duffing(ForcedOscillator):
 @dataclass(frozen=True)
 class VanDerPol(ForcedOscillator):
     eps: float
-    gamma: float
-    omega: float
-    rtol: float = RTOL
-    atol: float = ATOL
-    bound: float = 1e3
 
     def acceleration(self, x, v):
         return self.eps * (1 - x * x) * v - x
