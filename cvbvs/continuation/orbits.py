@@ -53,6 +53,7 @@ class OrbitFamily:
         self.amplitude_names = tuple(settings.amplitude_of)
         self.W = amp.measure_matrix(self.amplitude_names, n_modes)
         self._maps: OrderedDict[float, PeriodMap] = OrderedDict()
+        self._steppers: OrderedDict[tuple, Stepper] = OrderedDict()
 
     def system_at(self, p: float | None):
         values = dict(self.overrides)
@@ -65,19 +66,35 @@ class OrbitFamily:
         if p not in self._maps:
             s = self.settings
             system = self.system_at(p)
-            # one stepper, built once and checked with itself (PeriodMap would build a
-            # second for its check: 2/3 of a map's set-up, paid three times an iteration)
-            stepper = Stepper.build(system, system.period / s.steps_per_period, s.method)
-            problem = steps_problem(system, s.method, s.steps_per_period, stepper)
-            if problem:
-                raise ProfileError(f"continuation.steps_per_period: {problem}")
             self._maps[p] = PeriodMap(system, steps_per_period=s.steps_per_period,
                                       method=s.method, poincare_phase=s.poincare_phase,
-                                      bound=s.bound, stepper=stepper)
+                                      bound=s.bound, stepper=self.stepper_for(system))
             while len(self._maps) > CACHED_MAPS:
                 self._maps.popitem(last=False)
         self._maps.move_to_end(p)
         return self._maps[p]
+
+    def stepper_for(self, system) -> Stepper:
+        """The integrator's matrices for ``system``, checked for a stable step.
+
+        Stepper.build reads only the linear part (M^-1, K, C) and the step h, so a stepper is
+        kept under exactly those bytes: where the parameter leaves them alone (kbN, fp, f0:
+        the cubic and the loads) the difference quotients' maps at p +- dp reuse the
+        stepper of p, bit for bit the one they would build, and its check (set-up was 64 %
+        of a kbN continuation's time, 2/3 of it these two)."""
+        s = self.settings
+        h = system.period / s.steps_per_period
+        key = (h, system.Minv.tobytes(), system.K.tobytes(), system.C.tobytes())
+        if key not in self._steppers:
+            stepper = Stepper.build(system, h, s.method)
+            problem = steps_problem(system, s.method, s.steps_per_period, stepper)
+            if problem:
+                raise ProfileError(f"continuation.steps_per_period: {problem}")
+            self._steppers[key] = stepper
+            while len(self._steppers) > CACHED_MAPS:
+                self._steppers.popitem(last=False)
+        self._steppers.move_to_end(key)
+        return self._steppers[key]
 
     def amplitude(self, dense: np.ndarray) -> np.ndarray:
         return amp.half_range(dense, self.W)
