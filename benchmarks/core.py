@@ -907,13 +907,14 @@ def part_d(quick: bool) -> dict:
     repeats = 20 if quick else 200
     t_plain = _seconds(lambda: pmap(z, 1), repeats)
     t_jac = _seconds(lambda: pmap(z, 1, jacobian=True, dense_per_period=64), repeats)
-    def fresh_map():  # what continuation pays per map: coefficients, assembly, stepper, check
+    def fresh_map():  # a map at a kbN the family has a stepper for: coefficients, assembly
         family._maps.clear()
         family.period_map(1.045475e12)
 
     t_setup = _seconds(fresh_map, max(5, repeats // 10))
     print(f"one forcing period: {t_plain * 1e3:.3f} ms plain, {t_jac * 1e3:.3f} ms with the "
-          f"8 x 8 monodromy ({t_jac / t_plain:.1f}x); map set-up {t_setup * 1e3:.2f} ms")
+          f"8 x 8 monodromy ({t_jac / t_plain:.1f}x); map set-up {t_setup * 1e3:.2f} ms (the "
+          f"stepper kept, as for kbN's difference quotients)")
     continue_orbits("literal", {**fixed, "omega": 1.95}, "kbN", 40 * 1.4725e10,
                     41 * 1.4725e10, settings=settings)  # warm-up (compilation)
     best = None
