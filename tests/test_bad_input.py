@@ -57,7 +57,7 @@ def _profile(section, **changes):
 CASES = {
     "unknown-top-level-key": (_top(colour="red"), None,
                               "colour: unknown top-level key",
-                              "allowed: ['kernel', 'only', 'settings', 'studies', 'basins']"),
+                              "allowed: ['kernel', 'only', 'settings', 'studies', 'basins', 'continuation']"),
     "unknown-study-key": (_study("kbN", colour="red"), None,
                           "studies.kbN.colour: unknown key",
                           "allowed: ['batch', 'continuation', 'description', "),

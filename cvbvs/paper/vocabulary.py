@@ -95,7 +95,7 @@ CONVERGENCE_PARAMETER = "n_modes"
 # --------------------------------------------------------------------------- display facts
 #: Powers of ten the paper prints each parameter in (kbN x 1e10, mu and fp x 1e-2).
 PARAMETER_EXPONENT = {"kbN": 10, "kbL": 0, "mu": -2, "fp": -2, "f0": -2, "dx": 0, "b": 0,
-                      "x0": 0, "n_modes": 0}
+                      "x0": 0, "n_modes": 0, "omega": 0}
 #: The same as scale factors (a value in the paper's unit is value / scale).
 DISPLAY_SCALE = {p: 10.0**e for p, e in PARAMETER_EXPONENT.items()}
 
@@ -112,7 +112,8 @@ TEXT_SYMBOLS = {"kbN": "kbN", "kbL": "kbL", "mu": "μ", "fp": "fp", "f0": "f0", 
 MATH_SYMBOLS = {"y1": "$y_1$", "y2": "$y_2$", "kbN": "$k_{bN}$", "mu": r"$\mu$",
                 "fp": "$f_p$", "dx": r"$\Delta x$", "n_modes": "$n$", "kbL": "$k_{bL}$",
                 "f0": "$f_0$", "b": "$b$", "x0": "$x_0$", "yb_midspan": r"$y_b(1/2,\tau)$",
-                "yb_vehicle": r"$y_b(b,\tau)$", "yb_exciter": r"$y_b(x_0,\tau)$"}
+                "yb_vehicle": r"$y_b(b,\tau)$", "yb_exciter": r"$y_b(x_0,\tau)$",
+                "omega": r"$\omega$"}
 
 #: The paper's Tables 2-5: table number -> the study (swept parameter) it is built from.
 TABLE_STUDIES = {2: "kbN", 3: "mu", 4: "fp", 5: "dx"}

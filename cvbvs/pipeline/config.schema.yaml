@@ -60,6 +60,13 @@ properties:
           minimum: 10
           default: 600
           description: the budget of forcing periods of one start (it stops earlier on a known attractor)
+  continuation:
+    description: >-
+      continuation of periodic orbits (cvbvs.pipeline.orbits, the core cvbvs.continuation):
+      name -> one continuation run, a NetCDF per branch and a table of its bifurcation points
+    type: object
+    default: {}
+    additionalProperties: {$ref: "#/$defs/orbits"}
 $defs:
   grid:
     oneOf:
@@ -110,7 +117,10 @@ $defs:
   study:
     type: object
     additionalProperties: false
-    required: [profile, parameter, grid, omegas]
+    required: [profile, parameter, grid]
+    # an omega sweep's values are its omegas: it has no `omegas` (cvbvs.pipeline.studies)
+    if: {properties: {parameter: {const: omega}}, required: [parameter]}
+    else: {required: [omegas]}
     properties:
       batch: {type: integer, minimum: 1, default: 1, description: values per job}
       continuation: {type: string, enum: [up, down, both]}
@@ -118,7 +128,7 @@ $defs:
       fixed:
         type: object
         additionalProperties: false
-        properties:
+        properties: &parameters
           kbN: {type: number, minimum: 0}
           kbL: {type: number, minimum: 0}
           mu: {type: number, exclusiveMinimum: 0}
@@ -139,7 +149,7 @@ $defs:
         description: options over the profile's (see `cvbvs profile fields`)
         type: object
         additionalProperties: {type: string}
-      parameter: {type: string, enum: [kbN, kbL, mu, fp, f0, b, x0, dx, n_modes]}
+      parameter: {type: string, enum: [kbN, kbL, mu, fp, f0, b, x0, dx, n_modes, omega]}
       profile: {type: string, description: built-in profile name or YAML path}
       settings: {$ref: "#/$defs/settings"}
       starts:
@@ -157,3 +167,55 @@ $defs:
             type: boolean
             default: false
             description: rerun every start at twice the steps per period; a label is robust when both reach the same attractor
+  orbits:
+    type: object
+    additionalProperties: false
+    required: [profile, parameter, start, stop]
+    properties:
+      description: {type: string, default: ""}
+      profile: {type: string, description: built-in profile name or YAML path}
+      options:
+        description: options over the profile's (see `cvbvs profile fields`)
+        type: object
+        additionalProperties: {type: string}
+      fixed:
+        description: the other parameters (omega too, unless it is the continued one)
+        type: object
+        additionalProperties: false
+        properties:
+          <<: *parameters
+          omega: {type: number, exclusiveMinimum: 0}
+      parameter:
+        description: the continued parameter (omega gives a frequency-response curve)
+        type: string
+        enum: [kbN, kbL, mu, fp, f0, b, x0, dx, omega]
+      start: {type: number, description: the parameter value the continuation starts from}
+      stop: {type: number, description: the parameter value it continues towards}
+      periods: {type: integer, minimum: 1, maximum: 12, default: 1,
+                description: "k: orbits of period k forcing periods"}
+      switch:
+        type: integer
+        minimum: 0
+        maximum: 4
+        default: 1
+        description: >-
+          how many period doublings deep to switch onto the period-2k branch (0: none)
+      sweep:
+        type: string
+        description: >-
+          a study of the same parameter (its -up and -down sweeps with `continuation: both`)
+          whose brute-force diagram the figure overlays
+      settings:
+        description: fields of cvbvs.continuation.ContinuationSettings
+        type: object
+        additionalProperties: false
+        properties:
+          ds: {type: number, exclusiveMinimum: 0, description: first arclength step}
+          ds_min: {type: number, exclusiveMinimum: 0}
+          ds_max: {type: number, exclusiveMinimum: 0}
+          max_points: {type: integer, minimum: 2}
+          newton_tol: {type: number, exclusiveMinimum: 0}
+          max_newton: {type: integer, minimum: 1}
+          steps_per_period: {type: integer, minimum: 16}
+          method: {type: string, enum: [etdrk4, rk4]}
+          location_tol: {type: number, exclusiveMinimum: 0}

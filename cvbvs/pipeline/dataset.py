@@ -292,6 +292,7 @@ PARAMETERS: dict[str, tuple[str, str]] = {
     "b": ("vehicle position b = B/L", "1"),
     "x0": ("exciter position x0 = X0/L", "1"),
     "n_modes": ("number of Galerkin modes n", "1"),
+    "omega": ("excitation frequency omega (unit: the profile's option omega_unit)", "1"),
 }
 
 

@@ -15,6 +15,10 @@ others fixed::
       continuation: both          # optional: up, down or both (see below)
       map: true                   # optional: also a 2-D regime map over omegas x values
 
+``parameter: omega`` sweeps the excitation frequency itself (an up and down sweep in omega,
+``continuation: both``, is the brute-force frequency response): such a study has no
+``omegas``; its one row of files is named by its first omega.
+
 A grid (of values, or of omegas) is ``{step, first, last}`` (integer multiples: exact, and
 extending it keeps the values already computed), ``{values: [...]}`` (strictly increasing),
 or ``{from, to, num, spacing}`` (``spacing`` linear or log; values rounded to 7 significant
@@ -222,26 +226,22 @@ def load_study(name: str, entry: Mapping[str, Any], global_settings: Mapping[str
     """One study of a config that passed the schema; every error names the config field."""
     here = f"{path}.{name}"
     parameter = entry["parameter"]
-    try:
-        profile = load_profile(entry["profile"])
-    except ProfileError as err:
-        raise ConfigError(f"{here}.profile: {err}") from None
+    profile = entry_profile(here, entry)
     options = dict(entry.get("options") or {})
-    if options:
-        try:
-            profile = profile.replace(options=options)
-        except ProfileError as err:  # "profile.options.x: ..." -> "studies.s.options.x: ..."
-            raise ConfigError(f"{here}.{str(err).removeprefix('profile.')}") from None
     n_values = _grid_size(entry["grid"]) if isinstance(entry["grid"], Mapping) else None
-    n_omegas = (len(entry["omegas"]) if isinstance(entry["omegas"], list)
-                else _grid_size(entry["omegas"]) if isinstance(entry["omegas"], Mapping) else 1)
+    omegas_entry = entry.get("omegas", [])
+    n_omegas = (len(omegas_entry) if isinstance(omegas_entry, list)
+                else _grid_size(omegas_entry) if isinstance(omegas_entry, Mapping) else 1) or 1
     if n_values and n_omegas and n_values * n_omegas > MAX_POINTS:
         raise ConfigError(f"{here}.grid: {n_values} values x {n_omegas} omegas = "
                           f"{n_values * n_omegas} points, more than the {MAX_POINTS} one study "
                           f"may have (Snakemake would spend minutes per 10^5 jobs before "
                           f"starting): split the study, or coarsen its grids")
     values = _grid_values(f"{here}.grid", entry["grid"], parameter)
-    omegas = entry["omegas"]
+    if parameter == "omega":
+        omegas = _omega_sweep_row(here, entry, values)
+    else:
+        omegas = entry["omegas"]
     if isinstance(omegas, Mapping):  # a grid of omegas: a map's rows
         omegas = list(_grid_values(f"{here}.omegas", omegas, "omega"))
     _finite(f"{here}.omegas", omegas)
@@ -249,13 +249,7 @@ def load_study(name: str, entry: Mapping[str, Any], global_settings: Mapping[str
     if parameter in fixed:
         raise ConfigError(f"{here}.fixed.{parameter}: not a fixed parameter of this study "
                            f"(allowed: {[p for p in OVERRIDABLE if p not in ('omega', parameter)]})")
-    geometry = {k: "grid" if k == parameter else f"fixed.{k}"
-                for k in ("b", "x0", "dx") if k == parameter or k in fixed}
-    clash = geometry_clash(profile.options["dx_moves"], geometry)
-    if clash:
-        named = [k for k in geometry if k == "dx" or k in DX_SETS[profile.options["dx_moves"]]]
-        fields = " and ".join(f"{here}.{geometry[k]}" for k in named)
-        raise ConfigError(f"{fields}: {clash}")
+    check_geometry(here, profile, fixed, parameter, "grid")
     settings = {**global_settings, **(entry.get("settings") or {})}
     try:
         run_settings = RunSettings(**settings)  # the relations between settings
@@ -264,18 +258,9 @@ def load_study(name: str, entry: Mapping[str, Any], global_settings: Mapping[str
     # Every point's parameters must be valid; checking the grid's ends and each omega
     # catches range errors (b outside [0, 1], mu <= 0 ...) before any job starts, and a step
     # too long for the method's stability (cheap linear algebra: no job runs for it).
-    for w in omegas:
-        for v in dict.fromkeys((values[0], values[-1])):
-            try:
-                coeffs = coefficients(profile, **{**fixed, "omega": w, parameter: v})
-            except ProfileError as err:
-                where = "fixed" if str(err).split(":")[0] in fixed else "grid"
-                raise ConfigError(f"{here}.{where}: {err}") from None
-            problem = steps_problem(assemble(coeffs), run_settings.method,
-                                    run_settings.steps_per_period)
-            if problem:
-                raise ConfigError(f"{here}.settings.steps_per_period: at omega={w}, "
-                                   f"{parameter}={format_number(v)}: {problem}")
+    check_points(here, profile, [{**fixed, "omega": w, parameter: v} for w in omegas
+                                 for v in dict.fromkeys((values[0], values[-1]))],
+                 fixed, parameter, "grid", run_settings.method, run_settings.steps_per_period)
     continuation = entry.get("continuation")
     if continuation is not None and parameter == "n_modes":
         raise ConfigError(f"{here}.continuation: n_modes changes the state's size, so a "
@@ -286,6 +271,64 @@ def load_study(name: str, entry: Mapping[str, Any], global_settings: Mapping[str
                  batch=entry.get("batch", 1), continuation=continuation,
                  map=bool(entry.get("map", False)),
                  starts=_starts(f"{here}.starts", entry.get("starts")))
+
+
+def entry_profile(here: str, entry: Mapping[str, Any]):
+    """The profile an entry (a study, a continuation) names, with its ``options``."""
+    try:
+        profile = load_profile(entry["profile"])
+    except ProfileError as err:
+        raise ConfigError(f"{here}.profile: {err}") from None
+    options = dict(entry.get("options") or {})
+    if options:
+        try:
+            profile = profile.replace(options=options)
+        except ProfileError as err:  # "profile.options.x: ..." -> "studies.s.options.x: ..."
+            raise ConfigError(f"{here}.{str(err).removeprefix('profile.')}") from None
+    return profile
+
+
+def check_geometry(here: str, profile, fixed: Mapping[str, Any], parameter: str,
+                   where: str) -> None:
+    """The positions b, x0, dx an entry sets must agree with the profile's dx_moves
+    (``where``: the field holding the swept ``parameter``'s values)."""
+    geometry = {k: where if k == parameter else f"fixed.{k}"
+                for k in ("b", "x0", "dx") if k == parameter or k in fixed}
+    clash = geometry_clash(profile.options["dx_moves"], geometry)
+    if clash:
+        named = [k for k in geometry if k == "dx" or k in DX_SETS[profile.options["dx_moves"]]]
+        fields = " and ".join(f"{here}.{geometry[k]}" for k in named)
+        raise ConfigError(f"{fields}: {clash}")
+
+
+def check_points(here: str, profile, points: list, fixed: Mapping[str, Any], parameter: str,
+                 where: str, method: str, steps_per_period: int) -> None:
+    """Every override set in ``points`` gives valid coefficients and a stable step; an
+    error names ``fixed`` or ``where`` (the field of the swept values)."""
+    for overrides in points:
+        try:
+            coeffs = coefficients(profile, **overrides)
+        except ProfileError as err:
+            field_ = "fixed" if str(err).split(":")[0] in fixed else where
+            raise ConfigError(f"{here}.{field_}: {err}") from None
+        problem = steps_problem(assemble(coeffs), method, steps_per_period)
+        if problem:
+            raise ConfigError(f"{here}.settings.steps_per_period: at omega="
+                               f"{overrides['omega']}, {parameter}="
+                               f"{format_number(overrides[parameter])}: {problem}")
+
+
+def _omega_sweep_row(here: str, entry: Mapping[str, Any], values: tuple) -> list:
+    """An omega sweep (``parameter: omega``) is one row: its values are the omegas, and its
+    files are named by the first (``omega<first>``), as a row of another study by its omega."""
+    if "omegas" in entry:
+        raise ConfigError(f"{here}.omegas: an omega sweep has none (its grid's values are the "
+                          f"omegas)")
+    if entry.get("map"):
+        raise ConfigError(f"{here}.map: a regime map needs a parameter other than omega")
+    if not values[0] > 0:
+        raise ConfigError(f"{here}.grid: omegas must be > 0, got {values[0]!r}")
+    return [values[0]]
 
 
 def _starts(here: str, spec) -> dict:
