@@ -14,6 +14,7 @@ include: "workflow/rules/gather.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/basins.smk"
+include: "workflow/rules/continuation.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/book.smk"
 
@@ -23,5 +24,6 @@ rule all:
         analysed=all_analysed(),
         tables=all_tables(),
         figures=all_figures(),
+        orbits=all_orbit_figures(),
         book=all_book(),
     default_target: True

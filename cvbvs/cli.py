@@ -205,6 +205,25 @@ def cmd_basin(args) -> int:
     return 0
 
 
+def cmd_continue(args) -> int:
+    """A continuation of periodic orbits (cvbvs.pipeline.orbits): its branch files and its
+    bifurcation points into a folder."""
+    from .pipeline.orbits import Continuation, OrbitJob, write_orbits
+
+    _writable(args.output, directory=True)
+    c = Continuation(args.name, OrbitJob.from_json(args.job))
+    start = time.perf_counter()
+    branches = c.job.run()
+    write_orbits(c, branches, args.output)
+    if not args.quiet:
+        for i, (b, origin) in enumerate(branches):
+            print(f"branch {i}: {len(b)} period-{b.periods} orbits, {len(b.points)} points, "
+                  f"stopped: {b.stop_reason}" + (f", from point {origin}" if origin else ""),
+                  file=sys.stderr)
+        print(f"{time.perf_counter() - start:.1f} s; wrote {args.output}", file=sys.stderr)
+    return 0
+
+
 def cmd_profile(args) -> int:
     from .model.dimensionless import report
     from .model.system import assemble, linearise
@@ -300,6 +319,17 @@ def build_parser() -> argparse.ArgumentParser:
                        help="the slice as JSON (cvbvs.pipeline.basins.Basin.to_json)")
     basin.add_argument("-o", "--output", required=True, help="the NetCDF file to write")
     basin.set_defaults(func=cmd_basin)
+
+    cont = sub.add_parser(
+        "continue", help="continue periodic orbits: a NetCDF per branch and its points",
+        description="Trace branches of periodic orbits with their Floquet multipliers and "
+                    "locate their bifurcation points (cvbvs.continuation).")
+    cont.add_argument("--name", required=True, help="the continuation's name (provenance)")
+    cont.add_argument("--job", metavar="JSON", required=True,
+                      help="the run as JSON (cvbvs.pipeline.orbits.OrbitJob.to_json)")
+    cont.add_argument("-o", "--output", required=True, help="the folder to write")
+    cont.add_argument("-q", "--quiet", action="store_true")
+    cont.set_defaults(func=cmd_continue)
 
     prof = sub.add_parser("profile", help="list, show or describe parameter profiles")
     prof.add_argument("action", choices=("list", "show", "fields"))

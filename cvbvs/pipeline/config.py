@@ -254,7 +254,11 @@ def check_config(config: MutableMapping[str, Any]) -> dict:
     if first is not None:
         raise ConfigError(first)
     _apply_defaults(schema(), config)
+    from .orbits import load_continuations
+
     try:
-        return load_studies(config)
+        studies = load_studies(config)
+        load_continuations(config, studies)  # checked here, loaded again by the workflow
     except ProfileError as err:  # a profile's problem, found where a study names it
         raise ConfigError(str(err)) from None
+    return studies

@@ -193,13 +193,6 @@ $defs:
       stop: {type: number, description: the parameter value it continues towards}
       periods: {type: integer, minimum: 1, maximum: 12, default: 1,
                 description: "k: orbits of period k forcing periods"}
-      switch:
-        type: integer
-        minimum: 0
-        maximum: 4
-        default: 1
-        description: >-
-          how many period doublings deep to switch onto the period-2k branch (0: none)
       sweep:
         type: string
         description: >-
@@ -210,12 +203,32 @@ $defs:
         type: object
         additionalProperties: false
         properties:
-          ds: {type: number, exclusiveMinimum: 0, description: first arclength step}
+          ds: {type: number, exclusiveMinimum: 0, description: first step (scaled arclength)}
           ds_min: {type: number, exclusiveMinimum: 0}
           ds_max: {type: number, exclusiveMinimum: 0}
           max_points: {type: integer, minimum: 2}
           newton_tol: {type: number, exclusiveMinimum: 0}
           max_newton: {type: integer, minimum: 1}
+          grow_below: {type: integer, minimum: 1}
+          shrink_above: {type: integer, minimum: 1}
+          max_turn_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 180}
           steps_per_period: {type: integer, minimum: 16}
           method: {type: string, enum: [etdrk4, rk4]}
+          poincare_phase: {type: number, minimum: 0, exclusiveMaximum: 1}
+          bound: {type: number, exclusiveMinimum: 0}
           location_tol: {type: number, exclusiveMinimum: 0}
+          fd_step: {type: number, exclusiveMinimum: 0}
+          state_scale: {type: [number, "null"], exclusiveMinimum: 0}
+          transient_periods: {type: integer, minimum: 0}
+          dense_per_period: {type: integer, minimum: 1}
+          amplitude_of:
+            type: array
+            minItems: 1
+            items: {type: string}
+            description: "coordinates whose half peak-to-peak is the amplitude (y1, y2, midspan, yb1 ..)"
+          switch_offset: {type: number, exclusiveMinimum: 0}
+          switch_depth:
+            type: integer
+            minimum: 0
+            maximum: 4
+            description: period doublings to follow onto the period-2k branch (0 - none)

@@ -103,6 +103,16 @@ def continuation_figure_stem(name: str) -> str:
     return f"{RESULTS}/figures/continuation/{name}"
 
 
+def orbits_dir(name: str) -> str:
+    """The folder of a continuation of periodic orbits (config ``continuation``): a NetCDF
+    per branch and one of its bifurcation points (cvbvs.pipeline.orbits)."""
+    return f"{RESULTS}/orbits/{name}"
+
+
+def orbits_figure_stem(name: str) -> str:
+    return f"{RESULTS}/figures/orbits/{name}"
+
+
 def basin_file(name: str) -> str:
     """A basin-of-attraction slice (config ``basins``; name: :attr:`Basin.name`)."""
     return f"{RESULTS}/basins/{name}.nc"

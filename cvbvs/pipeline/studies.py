@@ -375,9 +375,11 @@ def load_studies(config: Mapping[str, Any]) -> dict[str, Study]:
     only = config.get("only")
     if only is None:
         return out
+    continuations = config.get("continuation") or {}
     for i, name in enumerate(only):
-        if name not in studies:
-            raise ConfigError(f"only[{i}]: unknown study {name!r} (one of {list(studies)})")
+        if name not in studies and name not in continuations:
+            raise ConfigError(f"only[{i}]: unknown study {name!r} (one of "
+                              f"{list(studies) + list(continuations)})")
     # a continuation pair is selected by its configured name
     return {n: s for n, s in out.items()
             if n in only or (s.continuation and n.rsplit("-", 1)[0] in only)}

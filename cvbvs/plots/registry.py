@@ -20,6 +20,7 @@ from .basin import basin_figure
 from .continuation import continuation
 from .convergence import convergence
 from .envelope import envelope
+from .orbits import orbits_figure
 from .panels import four_panel
 from .regime_map import regime_map_figure
 from .spectra import spectrum_3d, spectrum_3d_omegas, spectrum_map, spectrum_map_omegas
@@ -37,6 +38,8 @@ FIGURES: dict[str, tuple[Callable, str]] = {
     "regime_map": (regime_map_figure, "one"),  # input: a map of cvbvs.analysis.regime_map
     "continuation": (continuation, "many"),   # inputs: the -up and -down datasets
     "basin": (basin_figure, "one"),  # input: a slice of cvbvs.pipeline.basins
+    # inputs: a continuation's folder (cvbvs.pipeline.orbits), then the sweeps it overlays
+    "orbits": (orbits_figure, "folder"),
 }
 
 
@@ -64,8 +67,16 @@ def make_figure(kind: str, *datasets, out_stem: str | Path | None = None,
         raise KeyError(f"unknown figure kind {kind!r}; known: {sorted(FIGURES)}") from None
     if len(datasets) == 1 and isinstance(datasets[0], (list, tuple)):
         datasets = tuple(datasets[0])
+    if arity == "folder":
+        from ..pipeline.orbits import read_orbits
+
+        orbits = read_orbits(datasets[0]) if isinstance(datasets[0], (str, Path)) \
+            else datasets[0]
+        datasets = datasets[1:]
     data = [_as_dataset(d) for d in datasets]
-    if arity == "one":
+    if arity == "folder":
+        fig = func(orbits, data, **options)
+    elif arity == "one":
         if len(data) != 1:
             raise ValueError(f"{kind} takes one dataset, got {len(data)}")
         fig = func(data[0], **options)

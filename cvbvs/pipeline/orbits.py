@@ -1,0 +1,391 @@
+"""Continuation of periodic orbits as a pipeline kind (config ``continuation``): one run of the
+core (:mod:`cvbvs.continuation`) per entry, a CF NetCDF per branch and a table of its
+bifurcation points.
+
+An entry::
+
+    continuation:
+      fr-literal:
+        profile: literal
+        fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
+        parameter: omega          # any overridable parameter; omega: a frequency response
+        start: 0.5
+        stop: 20.0
+        periods: 1                # orbits of period k
+        sweep: fr-literal-sweep   # a study whose brute-force diagram the figure overlays
+        settings: {max_points: 400, switch_depth: 1}   # cvbvs.continuation.ContinuationSettings
+
+Its output is a folder (:func:`cvbvs.pipeline.paths.orbits_dir`): ``branch00.nc`` ... (one
+per branch: the first from ``start``, or every branch :func:`frequency_response` finds, then
+the switched ones) and ``points.nc`` (every located bifurcation point, along ``point``).
+The job's JSON (:meth:`OrbitJob.to_json`) is the rule's parameter: a change of one entry
+reruns only it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from .config import ConfigError
+
+BRANCH_FILE = "branch{:02d}.nc"
+POINTS_FILE = "points.nc"
+
+
+@dataclass(frozen=True)
+class OrbitJob:
+    """Everything that determines one continuation's results (not its description)."""
+
+    profile: str
+    parameter: str
+    start: float
+    stop: float
+    fixed: dict = field(default_factory=dict)  #: the other overrides (omega among them)
+    options: dict = field(default_factory=dict)
+    periods: int = 1
+    settings: dict = field(default_factory=dict)  #: fields of ContinuationSettings
+
+    def to_json(self) -> str:
+        return json.dumps(asdict(self), sort_keys=True)
+
+    @classmethod
+    def from_json(cls, text: str) -> "OrbitJob":
+        return cls(**json.loads(text))
+
+    def run(self) -> list:
+        """[(branch, origin)]: the continued branch(es), then those switched onto at period
+        doublings (settings.switch_depth deep); a switched branch's origin is (the index of
+        the branch, the index of its point) it started from, None for the others.
+        :func:`frequency_response` switches itself; its branches are matched to their origin
+        by :attr:`Branch.origin`."""
+        from .. import continuation as core
+        from .jobs import _profile
+
+        profile = _profile(self.profile, self.options)
+        settings = core_settings(self.settings)
+        if self.parameter == "omega" and self.periods == 1:
+            branches = list(core.frequency_response(profile, self.fixed, self.start, self.stop,
+                                                    settings=settings))
+            return [(b, _origin_of(b, branches)) for b in branches]
+        branches = [core.continue_orbits(profile, self.fixed, self.parameter, self.start,
+                                         self.stop, periods=self.periods, settings=settings)]
+        origins = [None]
+        frontier = [0]
+        for _depth in range(settings.switch_depth):
+            new = []
+            for b in frontier:
+                for j, point in enumerate(branches[b].points):
+                    if point.kind != "period-doubling":
+                        continue
+                    branches.append(core.switch_branch(profile, self.fixed, self.parameter,
+                                                       point, branches[b], settings=settings))
+                    origins.append((b, j))
+                    new.append(len(branches) - 1)
+            frontier = new
+        return list(zip(branches, origins))
+
+
+def _origin_of(branch, branches: list):
+    """(branch index, point index) of the point ``branch`` was switched from, or None."""
+    for b, other in enumerate(branches):
+        for j, point in enumerate(other.points):
+            if branch.origin is point:
+                return (b, j)
+    return None
+
+
+@dataclass(frozen=True)
+class Continuation:
+    name: str
+    job: OrbitJob
+    description: str = ""
+    sweep: str | None = None  #: a configured study the figure overlays
+
+    @property
+    def omega(self) -> float | None:
+        return self.job.fixed.get("omega")
+
+
+def load_continuations(config: Mapping[str, Any], studies: Mapping[str, Any]
+                       ) -> list[Continuation]:
+    """The ``continuation`` entries of a config that passed the schema (those ``only`` names,
+    when it is set; every entry is checked); errors name the field."""
+    from ..solve.simulate import RunSettings
+    from .studies import check_geometry, check_points, entry_profile
+
+    out = []
+    for name, entry in (config.get("continuation") or {}).items():
+        here = f"continuation.{name}"
+        from .paths import study_name_problem
+
+        problem = study_name_problem(name)
+        if problem:
+            raise ConfigError(f"continuation.{name!r}: {problem}")
+        parameter = entry["parameter"]
+        fixed = dict(entry.get("fixed") or {})
+        if parameter in fixed:
+            raise ConfigError(f"{here}.fixed.{parameter}: the continued parameter (start and "
+                              f"stop give its values)")
+        if parameter != "omega" and "omega" not in fixed:
+            raise ConfigError(f"{here}.fixed.omega: missing (the forcing frequency of a "
+                              f"continuation in {parameter})")
+        start, stop = float(entry["start"]), float(entry["stop"])
+        for key, v in (("start", start), ("stop", stop)):
+            if not math.isfinite(v):
+                raise ConfigError(f"{here}.{key}: expected a finite number, got {v!r}")
+        if start == stop:
+            raise ConfigError(f"{here}.stop: must differ from start ({start!r})")
+        profile = entry_profile(here, entry)
+        check_geometry(here, profile, fixed, parameter, "start")
+        settings = dict(entry.get("settings") or {})
+        core_settings = _core_settings(here, settings)
+        defaults = RunSettings()
+        method = getattr(core_settings, "method", defaults.method)
+        steps = getattr(core_settings, "steps_per_period", defaults.steps_per_period)
+        check_points(here, profile, [{**fixed, parameter: v} for v in (start, stop)], fixed,
+                     parameter, "start", method, steps)
+        sweep = entry.get("sweep")
+        if sweep is not None:
+            _check_sweep(f"{here}.sweep", sweep, parameter, fixed.get("omega"), config, studies)
+        job = OrbitJob(profile=str(entry["profile"]), parameter=parameter, start=start,
+                       stop=stop, fixed=fixed, options=dict(entry.get("options") or {}),
+                       periods=int(entry.get("periods", 1)), settings=settings)
+        out.append(Continuation(name, job, str(entry.get("description", "")), sweep))
+    only = config.get("only")
+    return out if only is None else [c for c in out if c.name in only]
+
+
+def _core_settings(here: str, settings: dict):
+    """The core's settings object (its own checks of relations, e.g. ds_min <= ds_max)."""
+    from ..model.profile import ProfileError
+
+    try:
+        return core_settings(settings)
+    except ProfileError as err:  # "continuation.ds: ..." -> "continuation.<name>.settings.ds: ..."
+        raise ConfigError(f"{here}.settings.{str(err).removeprefix('continuation.')}") from None
+
+
+def core_settings(settings: Mapping[str, Any]):
+    """The core's settings from their JSON (lists back to the tuples they were)."""
+    from ..continuation import ContinuationSettings
+
+    return ContinuationSettings(**{k: tuple(v) if isinstance(v, list) else v
+                                   for k, v in settings.items()})
+
+
+def _check_sweep(here: str, sweep: str, parameter: str, omega, config, studies) -> None:
+    configured = config.get("studies") or {}
+    if sweep not in configured:
+        raise ConfigError(f"{here}: unknown study {sweep!r} (one of {sorted(configured)})")
+    if configured[sweep]["parameter"] != parameter:
+        raise ConfigError(f"{here}: study {sweep!r} sweeps {configured[sweep]['parameter']}, "
+                          f"not {parameter}")
+    for s in _sweeps(sweep, studies):
+        if parameter != "omega" and not any(abs(w - omega) <= 1e-12 * abs(omega)
+                                            for w in s.omegas):
+            raise ConfigError(f"{here}: study {sweep!r} has no omega {omega} (its omegas: "
+                              f"{list(s.omegas)})")
+
+
+def _sweeps(sweep: str, studies: Mapping[str, Any]) -> list:
+    return [s for n, s in studies.items()
+            if n == sweep or (s.continuation and n.rsplit("-", 1)[0] == sweep)]
+
+
+def sweep_rows(c: Continuation, studies: Mapping[str, Any]) -> list[tuple[str, float]]:
+    """(study, omega) of every brute-force row the figure overlays: the ``-up`` and
+    ``-down`` sweeps of a pair, at the continuation's omega (an omega sweep's one row); []
+    without a sweep or when ``only`` leaves it out."""
+    if c.sweep is None:
+        return []
+    return [(s.name, s.omegas[0] if s.parameter == "omega" else
+             min(s.omegas, key=lambda w: abs(w - c.omega))) for s in _sweeps(c.sweep, studies)]
+
+
+# --- the NetCDF layout ---------------------------------------------------------------------
+
+#: name -> (long_name, units) of every variable of a branch or points file
+ORBIT_VARIABLES: dict[str, tuple[str, str]] = {
+    "step": ("index of the orbit along the branch", "1"),
+    "arclength": ("pseudo-arclength along the branch (state and parameter)", "1"),
+    "dof": ("generalised coordinate: y1 unsprung, y2 sprung, ybr r-th beam mode", "1"),
+    "displacement": ("displacement / L of the orbit's point on the Poincare section", "1"),
+    "velocity": ("velocity / (L Omega) of the orbit's point on the Poincare section", "1"),
+    "amplitude": ("amplitude of the orbit (see amplitude_name)", "1"),
+    "amplitude_name": ("what each amplitude measures", "1"),
+    "multiplier": ("index of the Floquet multiplier (of the period-k map)", "1"),
+    "multiplier_modulus": ("modulus of the Floquet multiplier", "1"),
+    "multiplier_argument": ("argument of the Floquet multiplier", "radian"),
+    "stable": ("every multiplier inside the unit circle", "1"),
+    "newton_iterations": ("Newton iterations of the orbit's corrector", "1"),
+    "residual": ("residual max |P^k(z) - z| of the orbit's period-k map", "1"),
+    "point": ("index of the bifurcation point", "1"),
+    "kind": ("type of the bifurcation point", "1"),
+    "branch": ("index of the branch the point was located on (branchNN.nc)", "1"),
+    "index": ("step of the branch after which the point lies", "1"),
+    "test_value": ("value of the test function at the located point", "1"),
+}
+
+
+def _attrs(name: str) -> dict[str, str]:
+    long_name, units = ORBIT_VARIABLES[name]
+    return {"long_name": long_name, "units": units}
+
+
+def _parameter_attrs(parameter: str) -> dict[str, str]:
+    from .dataset import PARAMETERS
+
+    long_name, units = PARAMETERS[parameter]
+    return {"long_name": long_name, "units": units}
+
+
+def _provenance(c: Continuation) -> dict[str, Any]:
+    from .dataset import provenance
+    from .jobs import _profile
+
+    profile = _profile(c.job.profile, c.job.options)
+    return {"Conventions": "CF-1.8", "continuation": c.name, "job": c.job.to_json(), "parameter": c.job.parameter,
+            "profile_name": profile.name, "profile": profile.to_yaml(),
+            "options": json.dumps(profile.options, sort_keys=True),
+            "overrides": json.dumps(c.job.fixed, sort_keys=True),
+            "settings": json.dumps(c.job.settings, sort_keys=True), **provenance()}
+
+
+def _dofs(dim: int) -> list[str]:
+    from .dataset import dof_names
+
+    return dof_names(dim // 2 - 2)
+
+
+def _multiplier_columns(multipliers) -> dict[str, np.ndarray]:
+    m = np.asarray(multipliers, dtype=complex)
+    return {"multiplier_modulus": np.abs(m), "multiplier_argument": np.angle(m)}
+
+
+def _convergence(branch, n: int) -> dict:
+    """Newton iterations and residual per orbit, when the core reports them."""
+    out = {}
+    for name, dtype in (("newton_iterations", np.int32), ("residual", float)):
+        values = np.asarray(getattr(branch, name, ()))
+        if values.size == n:
+            out[name] = ("step", values.astype(dtype))
+    return out
+
+
+def branch_dataset(c: Continuation, branch, origin=None) -> "xarray.Dataset":
+    """One branch: along ``step``, the parameter, the orbit's state on the section, its
+    amplitudes, multipliers and stability."""
+    import xarray as xr
+
+    states = np.asarray(branch.states, float)
+    n, dim = states.shape
+    m = dim // 2
+    mult = _multiplier_columns(branch.multipliers)
+    parameter = c.job.parameter
+    ds = xr.Dataset(
+        {
+            parameter: ("step", np.asarray(branch.values, float)),
+            "arclength": ("step", np.asarray(branch.arclength, float)),
+            "displacement": (("step", "dof"), states[:, :m]),
+            "velocity": (("step", "dof"), states[:, m:]),
+            "amplitude": (("step", "amplitude_name"), np.asarray(branch.amplitude, float)),
+            "multiplier_modulus": (("step", "multiplier"), mult["multiplier_modulus"]),
+            "multiplier_argument": (("step", "multiplier"), mult["multiplier_argument"]),
+            "stable": ("step", np.asarray(branch.stable, bool).astype(np.int8)),
+            **_convergence(branch, n),
+        },
+        coords={"step": ("step", np.arange(n)), "dof": ("dof", _dofs(dim)),
+                "amplitude_name": ("amplitude_name", list(branch.amplitude_names)),
+                "multiplier": ("multiplier", np.arange(dim))},
+    )
+    for name in ds.variables:
+        ds[name].attrs.update(_parameter_attrs(name) if name == parameter else _attrs(name))
+    ds[parameter].attrs["ancillary_variables"] = "stable"
+    ds["stable"].attrs.update(flag_values=np.array([0, 1], dtype=np.int8),
+                              flag_meanings="unstable stable")
+    ds["displacement"].attrs["coordinates"] = f"{parameter} arclength"
+    ds.attrs.update({"title": f"cvbvs continuation {c.name}: a branch of period-"
+                              f"{int(branch.periods)} orbits in {parameter}",
+                     "periods": int(branch.periods), "stop_reason": str(branch.stop_reason),
+                     "origin": json.dumps(origin), "n_points": len(branch.points),
+                     "stats": json.dumps(getattr(branch, "stats", {}) or {}, default=float),
+                     **_provenance(c)})
+    return ds
+
+
+def points_dataset(c: Continuation, branches: list) -> "xarray.Dataset":
+    """Every located bifurcation point of every branch, along ``point`` (a point dimension of
+    length 0 when there is none)."""
+    import xarray as xr
+
+    from ..continuation import KINDS
+
+    rows = [(b, p) for b, (branch, _origin) in enumerate(branches) for p in branch.points]
+    dim = np.asarray(branches[0][0].states).shape[1]
+    names = list(branches[0][0].amplitude_names)
+    n = len(rows)
+    state = np.array([np.asarray(p.state, float) for _, p in rows]).reshape(n, dim)
+    mult = _multiplier_columns(np.array([np.asarray(p.multipliers, complex) for _, p in rows])
+                               .reshape(n, dim))
+    m = dim // 2
+    parameter = c.job.parameter
+    ds = xr.Dataset(
+        {
+            "kind": ("point", np.array([KINDS.index(p.kind) for _, p in rows], np.int8)),
+            parameter: ("point", np.array([p.parameter for _, p in rows], float)),
+            "branch": ("point", np.array([b for b, _ in rows], np.int32)),
+            "index": ("point", np.array([p.index for _, p in rows], np.int32)),
+            "test_value": ("point", np.array([p.test_value for _, p in rows], float)),
+            "amplitude": (("point", "amplitude_name"),
+                          np.array([np.asarray(p.amplitude, float) for _, p in rows])
+                          .reshape(n, len(names))),
+            "displacement": (("point", "dof"), state[:, :m]),
+            "velocity": (("point", "dof"), state[:, m:]),
+            **{k: (("point", "multiplier"), v) for k, v in mult.items()},
+        },
+        coords={"point": ("point", np.arange(n)), "dof": ("dof", _dofs(dim)),
+                "amplitude_name": ("amplitude_name", names),
+                "multiplier": ("multiplier", np.arange(dim))},
+    )
+    for name in ds.variables:
+        ds[name].attrs.update(_parameter_attrs(name) if name == parameter else _attrs(name))
+    ds["kind"].attrs.update(flag_values=np.arange(len(KINDS), dtype=np.int8),
+                            flag_meanings=" ".join(k.replace("-", "_") for k in KINDS))
+    ds.attrs.update({"title": f"cvbvs continuation {c.name}: located bifurcation points",
+                     "n_branches": len(branches), **_provenance(c)})
+    return ds
+
+
+def write_orbits(c: Continuation, branches: list, folder: str | Path) -> list[Path]:
+    """The branch files and the points file of one continuation, into ``folder``."""
+    from .dataset import write_netcdf
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    step = f"cvbvs continue {c.name}"
+    out = [write_netcdf(branch_dataset(c, b, origin), folder / BRANCH_FILE.format(i), step)
+           for i, (b, origin) in enumerate(branches)]
+    out.append(write_netcdf(points_dataset(c, branches), folder / POINTS_FILE, step))
+    return out
+
+
+def read_orbits(folder: str | Path) -> tuple[list, "xarray.Dataset"]:
+    """(the branch datasets in order, the points dataset) of one continuation's folder."""
+    from .dataset import open_dataset
+
+    folder = Path(folder)
+    branches = [open_dataset(p) for p in sorted(folder.glob("branch*.nc"))]
+    return branches, open_dataset(folder / POINTS_FILE)
+
+
+def point_kind(ds, i: int) -> str:
+    """The kind of point i of a points dataset ('fold', 'period-doubling' ...)."""
+    from ..continuation import KINDS
+
+    return KINDS[int(ds["kind"].values[i])]
