@@ -53,7 +53,9 @@ def continuation(datasets: Sequence, dofs: Sequence[str] = ("y2", "yb1"), title:
             if c == 0:
                 ax.set_ylabel(st.label(next(iter(sweeps.values())), "poincare_displacement",
                                        dof=dof, exponent=k, wrap=22))
-            st.panel_letter(ax, f"({chr(ord('a') + r)}{c + 1}) $\\omega$ = {omega:g}")
+            swept_omega = st.parameter_name(next(iter(sweeps.values()))) == "omega"
+            st.panel_letter(ax, f"({chr(ord('a') + r)}{c + 1})" + (
+                "" if swept_omega else f" $\\omega$ = {omega:g}"))
         ax = axes[-1, c]
         for direction, ds in sweeps.items():
             if LYAPUNOV in ds.variables:
