@@ -27,6 +27,9 @@
 #   note      typos and their correction, contradictions, ambiguity, how it is encoded
 #   testable, how / why_not, hook   for trend and general claims; hook names a function of
 #             cvbvs.paper.claims.TREND_HOOKS and its parameters.
+#   folds     a jump claim judged again on the folds located by continuation of periodic
+#             orbits (cvbvs.paper.claims.folds): {profile (literal), omegas (the claim's),
+#             parameters (the study's), within (widens the region)}
 # Tables 2-5 list main frequency components, not motion types, and are not encoded as claims;
 # where they contradict a text claim the note says so (shared/paper/tables.md).
 
@@ -50,6 +53,8 @@ claims:
   testable: true
   how: "the kbN sweeps and the mu sweeps (any omega) each contain periodic, quasi-periodic and chaotic values"
   hook: {name: types_present, studies: [kbN, mu], types: [periodic, quasi-periodic, chaotic]}
+  # the jump part, on the folds located by continuation (cvbvs.paper.claims.folds)
+  folds: {parameters: [kbN, mu]}
 - id: "abstract-3"
   section: abstract
   study: dx
@@ -295,6 +300,7 @@ claims:
   testable: true
   how: "the kbN sweeps at omega = 1.58 and at omega = 3.15 each contain periodic, quasi-periodic and chaotic values"
   hook: {name: types_present, studies: [kbN], omegas: [1.58, 3.15], types: [periodic, quasi-periodic, chaotic], per: dataset}
+  folds: {omegas: [1.58, 3.15]}
 - id: "3.2-w1.58-1"
   section: "3.2"
   study: kbN
@@ -339,6 +345,7 @@ claims:
   testable: true
   how: "within [22.088, 48.593]e10 at omega = 1.58 the peak-to-peak amplitude of yb1 changes by at least 30 % between two neighbouring grid values"
   hook: {name: jump, studies: [kbN], omegas: [1.58], dof: yb1}
+  folds: {}
 - id: "3.2-w1.58-5"
   section: "3.2"
   study: kbN
@@ -589,6 +596,7 @@ claims:
   testable: true
   how: "at omega = 1.95 the peak-to-peak amplitude of yb1 changes by at least 30 % between mu = 2.123e-2 and a neighbouring grid value"
   hook: {name: jump, studies: [mu], omegas: [1.95], at: 2.123e-02, dof: yb1}
+  folds: {within: 5.308e-4}   # the mu grid's step: a fold between 2.123e-2 and a neighbour
 - id: "3.3-w1.95-4"
   section: "3.3"
   study: mu

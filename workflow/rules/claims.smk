@@ -15,10 +15,12 @@ rule claims:
         ENV
     input:
         analysed=claims_inputs(),
+        orbits=all_orbits(),  # the jump claims again on located folds (continuation.smk)
         code=PAPER_SOURCES,
     output:
         paths.CLAIMS,
     log:
         paths.log_file("claims"),
     shell:
-        "python -m cvbvs.paper.claims --out {output:q} {input.analysed:q} > {log} 2>&1"
+        "python -m cvbvs.paper.claims --out {output:q} {input.analysed:q} "
+        "--orbits {input.orbits:q} > {log} 2>&1"

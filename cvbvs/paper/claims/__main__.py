@@ -14,8 +14,11 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m cvbvs.paper.claims", description=__doc__)
     ap.add_argument("--out", required=True, help="the verdicts file to write (JSON)")
     ap.add_argument("analysed", nargs="*", help="analysed study datasets (.nc)")
+    ap.add_argument("--orbits", nargs="*", default=[], metavar="DIR",
+                    help="continuation folders (results/orbits/<name>): the jump claims are "
+                         "judged again on their located folds")
     args = ap.parse_args(argv)
-    path = write_verdicts(args.analysed, args.out)
+    path = write_verdicts(args.analysed, args.out, args.orbits)
     print(f"cvbvs.paper.claims: wrote {path}")
     return 0
 

@@ -29,7 +29,7 @@ BOUNDS = ("closed", "open", "half-open")
 VARIABLES = ("y2", "yb1", "both")
 REQUIRED = ("id", "section", "study", "kind", "quote")
 OPTIONAL = ("omega", "lower", "upper", "bounds", "open_end", "motion", "exceptions",
-            "variable", "note", "testable", "how", "why_not", "hook")
+            "variable", "note", "testable", "how", "why_not", "hook", "folds")
 FIELDS = REQUIRED + OPTIONAL
 
 
@@ -66,6 +66,15 @@ CLAIM_SCHEMA = {
         "exceptions": _nullable({"type": "array", "items": _NUMBER}),
         "testable": _nullable({"type": "boolean"}),
         "hook": _nullable({"type": "object"}),
+        # a jump claim judged again on the folds located by continuation (.folds)
+        "folds": _nullable({
+            "type": "object", "additionalProperties": False,
+            "properties": {"profile": _TEXT,
+                           "omegas": {"type": "array", "minItems": 1,
+                                      "items": {**_NUMBER, "exclusiveMinimum": 0}},
+                           "parameters": {"type": "array", "minItems": 1,
+                                          "items": {"enum": ["kbN", "mu", "fp", "dx"]}},
+                           "within": {**_NUMBER, "minimum": 0}}}),
     },
 }
 #: What each field must be, said the way the schema's rule would be explained to a person.
@@ -87,6 +96,7 @@ _EXPLAIN = {
     "exceptions": "a list of values, for interval claims only",
     "testable": "must be true or false",
     "hook": "must be a mapping with a name",
+    "folds": "must be a mapping of profile, omegas, parameters and within",
 }
 _VALIDATOR = jsonschema.Draft202012Validator(CLAIM_SCHEMA)
 
@@ -165,7 +175,7 @@ def _check_interval_or_point(cid: Any, c: Mapping[str, Any]) -> None:
         for x in c["exceptions"]:
             if not c["lower"] - tol <= x <= c["upper"] + tol:
                 _fail(cid, "exceptions", f"{x!r} is not a number inside [lower, upper]")
-    for f in ("testable", "how", "why_not", "hook"):
+    for f in ("testable", "how", "why_not", "hook", "folds"):
         if c[f] is not None:
             _fail(cid, f, "only for trend/general claims")
 
@@ -179,6 +189,8 @@ def _check_trend_or_general(cid: Any, c: Mapping[str, Any]) -> None:
         _fail(cid, "how", "a testable claim needs how")
     if not c["testable"] and not c["why_not"]:
         _fail(cid, "why_not", "an untestable claim needs why_not")
+    if c["folds"] is not None and not c["testable"]:
+        _fail(cid, "folds", "an untestable claim is not judged on folds either")
     if c["hook"] is not None:
         if not c["testable"]:
             _fail(cid, "hook", "an untestable claim has no hook")

@@ -100,9 +100,15 @@ def sweeps_of(paths: Iterable[str | Path]) -> list[Sweep]:
     return list(out.values())
 
 
-def write_verdicts(paths: Iterable[str | Path], out: str | Path) -> Path:
-    """Judge every claim on the analysed datasets ``paths`` (config order) into ``out``."""
+def write_verdicts(paths: Iterable[str | Path], out: str | Path,
+                   orbits: Iterable[str | Path] = ()) -> Path:
+    """Judge every claim on the analysed datasets ``paths`` (config order) into ``out``; the
+    jump claims again on the folds of the continuation folders ``orbits``
+    (``fold_verdicts``, :mod:`.folds`)."""
+    from .folds import fold_verdicts
+
     result = judge_studies(sweeps_of(paths))
+    result["fold_verdicts"] = fold_verdicts(load_claims(), orbits)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
