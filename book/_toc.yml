@@ -20,6 +20,7 @@ parts:
     numbered: true
     chapters:
       - file: dynamics
+      - file: orbits
   - caption: Comparison with the paper
     numbered: true
     chapters:

@@ -26,6 +26,7 @@ import yaml
 
 from . import convergence_limit
 from . import multistability
+from . import orbits
 from . import dynamics as dyn
 from . import fragments as fr
 from ..pipeline import paths
@@ -89,6 +90,8 @@ def fragments_of(data: BookData) -> dict[str, str]:
     out.update(dynamics_fragments(data))
     out["multistability.md"] = multistability.multistability_md(data.results,
                                                                 data.params["studies"])
+    out["orbits.md"] = orbits.orbits_md(data.results, data.params["studies"],
+                                        data.fold_verdicts, data.claims_by_id)
     return out
 
 
@@ -203,7 +206,8 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
     for name in data.figures:
         shutil.copy2(in_results(results, paths.figure_stem(name) + ".png"),
                      out / "figures" / f"{name}.png")
-    for kind in ("maps", "continuation", "basins"):  # the figures of "Where the dynamics live"
+    # the figures of "Where the dynamics live" and "Periodic orbits and their bifurcations"
+    for kind in ("maps", "continuation", "basins", "orbits"):
         for png in sorted((results / "figures" / kind).glob("*.png")):
             (out / "figures" / kind).mkdir(parents=True, exist_ok=True)
             shutil.copy2(png, out / "figures" / kind / png.name)
@@ -227,6 +231,8 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
         stem = str(file)
         if stem == "dynamics":
             return bool(data.maps or data.continuations)
+        if stem == "orbits":
+            return bool(orbits.orbit_folders(results))
         if stem.startswith("studies/"):
             return stem.split("/", 1)[1] in present
         for key, page in CHAPTER_PAGES.items():

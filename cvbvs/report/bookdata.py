@@ -137,6 +137,7 @@ class BookData:
                              "claims rule")
         self.verdicts = judged["verdicts"]
         self.variant_verdicts = judged["variant_verdicts"]
+        self.fold_verdicts = judged.get("fold_verdicts", {})  # cvbvs.paper.claims.folds
 
     # --- grouping
     def groups(self) -> dict[str, list[StudyData]]:

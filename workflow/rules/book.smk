@@ -35,6 +35,7 @@ rule book:
         tables=all_tables(),
         figures=all_figures(),
         maps=all_maps(),
+        orbits=all_orbits() + all_orbit_figures(),  # continuation.smk
         parameters=paths.BOOK_PARAMETERS,
         claims=paths.CLAIMS,
         config=str(BOOK_DIR / "_config.yml"),
