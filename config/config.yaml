@@ -360,6 +360,111 @@ studies:
     fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5}
     settings: {transient_periods: 500}
     continuation: both
+  # Brute-force frequency responses (issue 14): omega swept up and down at the paper's fixed
+  # values, each omega starting from the state the last one ended in; the continuations
+  # fr-literal and fr-diag below draw their branches over them.
+  sweep-omega-literal:
+    description: Literal profile, omega swept up and down over its first resonance (11.2)
+    profile: literal
+    parameter: omega
+    grid: {from: 0.5, to: 20.0, num: 79}
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {lyapunov: false}
+    continuation: both
+  sweep-omega-diag:
+    description: Diagnostic profile, omega swept up and down over its first resonance (9.8)
+    profile: diagnostic
+    parameter: omega
+    grid: {from: 0.5, to: 20.0, num: 79}
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    settings: {transient_periods: 1500, lyapunov: false}
+    continuation: both
+
+# Continuation of periodic orbits (issue 14, cvbvs.pipeline.orbits): branches with their
+# Floquet multipliers and located folds, period doublings and Neimark-Sacker points, a NetCDF
+# per branch in results/orbits/<name>.  `sweep` names the brute-force study drawn beneath.
+# Settings: cvbvs.continuation.ContinuationSettings (defaults there, with the reasons).
+continuation:
+  fr-literal:
+    description: Frequency response of the literal profile at the paper's fixed values
+    profile: literal
+    parameter: omega
+    start: 0.5
+    stop: 20.0
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    sweep: sweep-omega-literal
+  fr-diag:
+    description: Frequency response of the diagnostic profile at the paper's fixed values
+    profile: diagnostic
+    parameter: omega
+    start: 0.5
+    stop: 20.0
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    sweep: sweep-omega-diag
+    settings: {transient_periods: 1500}
+  # Along the paper's sweeps, over their whole grids, at the paper's omegas (the kbN sweep at
+  # each of its three: the jump claims of Sec. 3.2 are at 1.58 and 3.15)
+  orbits-kbN-w1.58:
+    profile: literal
+    parameter: kbN
+    start: 2.945e+10
+    stop: 2.0615e+12
+    fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5, omega: 1.58}
+    sweep: kbN
+  orbits-kbN-w1.95:
+    profile: literal
+    parameter: kbN
+    start: 2.945e+10
+    stop: 2.0615e+12
+    fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5, omega: 1.95}
+    sweep: kbN
+  orbits-kbN-w3.15:
+    profile: literal
+    parameter: kbN
+    start: 2.945e+10
+    stop: 2.0615e+12
+    fixed: {mu: 5.3e-2, fp: 3.1e-2, b: 0.25, x0: 0.5, omega: 3.15}
+    sweep: kbN
+  orbits-mu-w1.95:
+    profile: literal
+    parameter: mu
+    start: 1.592e-2
+    stop: 8.971e-2
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5, omega: 1.95}
+    sweep: mu
+  orbits-fp-w1.95:
+    profile: literal
+    parameter: fp
+    start: 0.505e-2
+    stop: 5.680e-2
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, b: 0.25, x0: 0.5, omega: 1.95}
+    sweep: fp
+  orbits-dx-w1.95:
+    profile: literal
+    parameter: dx
+    start: -0.5
+    stop: 0.5
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, x0: 0.5, omega: 1.95}
+    sweep: dx
+  orbits-diag-kbN:
+    description: >-
+      The diagnostic kbN sweep at omega = 1.95: its located points against the label changes
+      of the brute-force diagram (diag-kbN), in the book
+    profile: diagnostic
+    parameter: kbN
+    start: 2.945e+10
+    stop: 2.0615e+12
+    fixed: {fp: 3.1e-2, b: 0.25, x0: 0.5, omega: 1.95}
+    sweep: diag-kbN
+    settings: {transient_periods: 1500}
+  orbits-diag-fp:
+    profile: diagnostic
+    parameter: fp
+    start: 0.505e-2
+    stop: 5.680e-2
+    fixed: {kbN: 1.045475e+12, b: 0.25, x0: 0.5, omega: 1.95}
+    sweep: diag-fp
+    settings: {transient_periods: 1500}
 
 # Basin-of-attraction slices (issue 13): a grid of starts over two state coordinates (y2 and
 # its velocity here; the rest at the static equilibrium at rest), +- span linearised response
