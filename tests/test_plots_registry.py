@@ -32,8 +32,9 @@ def test_every_kind_is_callable():
     assert set(FIGURES) == {"bifurcation", "bifurcation_omegas", "spectrum_3d",
                             "spectrum_3d_omegas", "spectrum_map", "spectrum_map_omegas",
                             "four_panel", "convergence", "envelope", "regime_map",
-                            "continuation", "basin"}
-    assert all(callable(f) and arity in ("one", "many") for f, arity in FIGURES.values())
+                            "continuation", "basin", "orbits"}
+    assert all(callable(f) and arity in ("one", "many", "folder")
+               for f, arity in FIGURES.values())
 
 
 def test_paper_figures_cover_the_paper():
