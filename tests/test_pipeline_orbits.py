@@ -24,10 +24,10 @@ CONFIG = {
     },
     "continuation": {
         "fr": {"profile": "literal", "parameter": "omega", "start": 1.8, "stop": 2.1,
-               "fixed": FIXED, "sweep": "wsweep", "settings": ORBIT_SETTINGS},
+               "fixed": FIXED, "sweep": "wsweep", "settings": dict(ORBIT_SETTINGS)},
         "kb": {"profile": "literal", "parameter": "kbN", "start": 1.0e12, "stop": 1.1e12,
                "fixed": {**{k: v for k, v in FIXED.items() if k != "kbN"}, "omega": 1.95},
-               "settings": ORBIT_SETTINGS},
+               "settings": dict(ORBIT_SETTINGS)},  # not one object: YAML would alias it
     },
 }
 
