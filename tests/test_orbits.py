@@ -197,3 +197,21 @@ def test_the_figure_draws_from_the_files(written, tmp_path):
     solid = [line for line in top.get_lines() if line.get_linestyle() == "-"]
     assert dashed and solid  # unstable and stable runs of the random branches
     assert "amplitude of $y_2$" in top.get_ylabel()
+
+
+def test_label_changes_are_bracketed_by_the_points_between_their_values():
+    import xarray as xr
+
+    from cvbvs.report.orbits import bracket_rows, label_changes
+
+    ds = xr.Dataset({"motion_label": ("kbN", ["period-1", "period-1", "period-2", "period-2",
+                                                "chaotic"])},
+                    coords={"kbN": ("kbN", [1.0, 2.0, 3.0, 4.0, 5.0])})
+    changes = label_changes(ds, "kbN")
+    assert [(c["lower"], c["upper"], c["from"], c["to"]) for c in changes] == [
+        (2.0, 3.0, "period-1", "period-2"), (4.0, 5.0, "period-2", "chaotic")]
+    located = [{"kind": "period-doubling", "value": 2.5}, {"kind": "fold", "value": 6.0}]
+    rows = bracket_rows(changes, located, 1.0)
+    assert [r[-1] for r in rows] == ["bracketed", "not bracketed"]
+    assert "period-doubling at 2.5" in rows[0][2]
+    assert "fold at 6, 1 grid steps outside" in rows[1][2]  # 6 is one step (1.0) past 5

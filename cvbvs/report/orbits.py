@@ -21,8 +21,9 @@ from .fragments.prose import claim_ref, figure_md
 #: the continuation whose points are compared with the brute-force diagram's label changes
 COMPARED = {"profile": "diagnostic", "parameter": "kbN"}
 #: kinds of point that can explain a change of the brute-force label (a fold: a jump to
-#: another attractor; a period doubling: period-k to period-2k; Neimark-Sacker: to a torus)
-EXPLAINING = ("fold", "period-doubling", "neimark-sacker")
+#: another attractor; a period doubling: period-k to period-2k; Neimark-Sacker: to a torus;
+#: a branch point: another branch of orbits crosses, which the attractor may follow)
+EXPLAINING = ("fold", "period-doubling", "neimark-sacker", "branch-point")
 
 
 def orbit_folders(results: str | Path) -> list[Path]:
@@ -135,8 +136,8 @@ def comparison_md(results: Path, folder: Path, branches, points, studies: dict) 
         out.append(f"**Against the brute-force study `{name}`** (one start per value"
                    f"{' and several starts' if rec.get('starts') else ''}): "
                    f"{len(changes)} label changes between neighbouring grid values inside the "
-                   f"continued range, {n_in} of them with a located fold, period doubling or "
-                   f"Neimark–Sacker point between the two values.\n")
+                   f"continued range, {n_in} of them with a located point (fold, period "
+                   f"doubling, Neimark–Sacker or branch point) between the two values.\n")
         if rows:
             out.append(table([f"bracket of {TEXT_SYMBOLS.get(parameter, parameter)}"
                               + (f" (×{num(scale)})" if scale != 1 else ""),
