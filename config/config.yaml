@@ -402,6 +402,18 @@ continuation:
     fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
     sweep: sweep-omega-diag
     settings: {transient_periods: 1500}
+  fr-diag-down:
+    # the same curve traced from its other end: from 0.5 the branch turns back at the fold
+    # near 0.511 and returns to 0.5 (its stop_reason "bound"), so the band above it is
+    # reached from 20 downwards
+    description: Frequency response of the diagnostic profile, traced from omega = 20 down
+    profile: diagnostic
+    parameter: omega
+    start: 20.0
+    stop: 0.5
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5}
+    sweep: sweep-omega-diag
+    settings: {transient_periods: 1500}
   # Along the paper's sweeps, over their whole grids, at the paper's omegas (the kbN sweep at
   # each of its three: the jump claims of Sec. 3.2 are at 1.58 and 3.15)
   orbits-kbN-w1.58:

@@ -231,6 +231,35 @@ def fake_analysed(study: dict, omega: float, rng) -> "xarray.Dataset":
     return ds
 
 
+def fake_orbits(results: Path, name: str, entry: dict, rng) -> Path:
+    """A continuation's folder with one hand-made period-1 branch over the entry's range
+    (a fold and a period doubling on it) and a figure: test data for the chapter's layout."""
+    import matplotlib.image as mpimg
+
+    from cvbvs.continuation import BifurcationPoint, Branch
+    from cvbvs.pipeline.orbits import Continuation, OrbitJob, write_orbits
+    from cvbvs.pipeline.paths import orbits_figure_stem
+
+    n, dim = 30, 8
+    values = np.linspace(entry["start"], entry["stop"], n)
+    mult = rng.normal(size=(n, dim)) + 1j * rng.normal(size=(n, dim))
+    points = [BifurcationPoint(kind=k, parameter=float(values[i]), state=rng.normal(size=dim),
+                               multipliers=mult[i], amplitude=rng.random(3), index=i,
+                               test_value=0.0) for k, i in (("fold", 7), ("period-doubling", 20))]
+    branch = Branch(parameter=entry["parameter"], values=values, states=rng.normal(size=(n, dim)),
+                    periods=1, multipliers=mult, stable=rng.random(n) < 0.5,
+                    amplitude=rng.random((n, 3)), amplitude_names=("y1", "y2", "midspan"),
+                    arclength=np.arange(n, dtype=float), points=points, stop_reason="bound")
+    job = OrbitJob(entry["profile"], entry["parameter"], entry["start"], entry["stop"],
+                   fixed=entry["fixed"])
+    folder = results / "orbits" / name
+    write_orbits(Continuation(name, job), [(branch, None)], folder)
+    figure = results / (orbits_figure_stem(name).removeprefix("results/") + ".png")
+    figure.parent.mkdir(parents=True, exist_ok=True)
+    mpimg.imsave(figure, rng.random((40, 60, 3)))
+    return folder
+
+
 @pytest.fixture(scope="module")
 def full_book(tmp_path_factory) -> Path:
     import matplotlib.image as mpimg
@@ -277,10 +306,12 @@ def full_book(tmp_path_factory) -> Path:
     from cvbvs.paper.claims.studies import write_verdicts
     from cvbvs.paper.vocabulary import is_example
 
+    orbits = [fake_orbits(results, name, entry, rng)
+              for name, entry in config["continuation"].items()]
     write_verdicts([results / "analysed" / name / f"omega{format_number(w)}.nc"
                     for name, s in studies.items()
                     if not (s["map"] or s["continuation"] or is_example(name))
-                    for w in s["omegas"]], results / "claims.json")
+                    for w in s["omegas"]], results / "claims.json", orbits)
     src = assemble(results, ROOT / "book", results / "book" / "src")
     build_book(src, results / "book")
     return results
@@ -302,6 +333,11 @@ def test_full_config_book(full_book):
 
     for c in load_claims():
         assert c["id"] in claims
+    orbits = (html / "orbits.html").read_text(encoding="utf-8")
+    for text in ("fr-literal", "orbits-diag-kbN", "Against the brute-force study", "diag-kbN",
+                 "period-doubling", "3.2‑w1.58‑4"):
+        assert text in orbits, text
+    assert "orbits-kbN-w1.58.png" in orbits  # its figure
 
 
 # --------------------------------------------------------------------------- units

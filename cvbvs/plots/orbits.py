@@ -15,7 +15,7 @@ from typing import Sequence
 
 import numpy as np
 from matplotlib.lines import Line2D
-from matplotlib.ticker import LogFormatter, NullFormatter
+from matplotlib.ticker import LogFormatter, LogLocator, NullFormatter
 
 from . import style as st
 
@@ -120,6 +120,7 @@ def orbits_figure(orbits, sweeps: Sequence = (), amplitude: str | None = None,
                     mew=1.0, color=style["color"], zorder=3)
     bottom.axhline(1.0, color="#7f7f7f", lw=0.6, zorder=0)
     bottom.set_yscale("log")
+    bottom.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
     bottom.yaxis.set_major_formatter(LogFormatter(labelOnlyBase=False))
     bottom.yaxis.set_minor_formatter(NullFormatter())
     bottom.set_ylabel(r"max $|\lambda_i|$")

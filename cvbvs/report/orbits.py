@@ -15,7 +15,7 @@ import numpy as np
 from ..paper.vocabulary import TEXT_SYMBOLS, display_scale
 from ..pipeline import paths
 from .bookdata import in_results, load_analysed
-from .fmt import esc, num, scaled, table
+from .fmt import esc, num, power, scaled, table
 from .fragments.prose import claim_ref, figure_md
 
 #: the continuation whose points are compared with the brute-force diagram's label changes
@@ -57,10 +57,16 @@ def points_rows(branches, points) -> list[dict[str, Any]]:
     return rows
 
 
+def _unit(parameter: str) -> str:
+    """The paper's display unit of a parameter as a heading note: ' (×10¹⁰)' or ''."""
+    scale = display_scale(parameter)
+    return f" (×{power(scale)})" if scale != 1 else ""
+
+
 def points_table_md(branches, points) -> str:
     parameter = points.attrs["parameter"]
     scale = display_scale(parameter)
-    unit = f" (×{num(scale)})" if scale != 1 else ""
+    unit = _unit(parameter)
     rows = points_rows(branches, points)
     if not rows:
         return "No bifurcation point was located on its branches.\n"
@@ -133,14 +139,12 @@ def comparison_md(results: Path, folder: Path, branches, points, studies: dict) 
                    if lo <= c["lower"] and c["upper"] <= hi]
         rows = bracket_rows(changes, located, scale)
         n_in = sum(r[-1] == "bracketed" for r in rows)
-        out.append(f"**Against the brute-force study `{name}`** (one start per value"
-                   f"{' and several starts' if rec.get('starts') else ''}): "
-                   f"{len(changes)} label changes between neighbouring grid values inside the "
+        out.append(f"**Against the brute-force study `{name}`**: {len(changes)} label changes between neighbouring grid values inside the "
                    f"continued range, {n_in} of them with a located point (fold, period "
                    f"doubling, Neimark–Sacker or branch point) between the two values.\n")
         if rows:
             out.append(table([f"bracket of {TEXT_SYMBOLS.get(parameter, parameter)}"
-                              + (f" (×{num(scale)})" if scale != 1 else ""),
+                              + _unit(parameter),
                               "label change", "located points inside", "verdict"], rows) + "\n")
     return "\n".join(out) or (f"No brute-force study of `{folder.name}`'s profile, parameter "
                               f"and ω was in the results to compare with.\n")
@@ -180,8 +184,10 @@ def orbits_md(results: str | Path, studies: dict, fold_verdicts: dict,
         at = "" if parameter == "omega" else f" at ω = {num(job['fixed'].get('omega'))}"
         kinds = ", ".join(f"{len(b.step)} period-{b.attrs['periods']} orbits "
                           f"(stopped: {b.attrs['stop_reason']})" for b in branches)
-        out.append(f"## `{name}`: {sym} from {num(job['start'])} to {num(job['stop'])}"
-                   f"{at}, profile {points.attrs['profile_name']}\n")
+        scale = display_scale(parameter)
+        out.append(f"## `{name}`: {sym} from {scaled(job['start'], scale)} to "
+                   f"{scaled(job['stop'], scale)}{_unit(parameter)}{at}, profile "
+                   f"{points.attrs['profile_name']}\n")
         out.append(f"Branches: {kinds}.\n")
         stem = paths.orbits_figure_stem(name)
         if in_results(results, stem + ".png").is_file():
