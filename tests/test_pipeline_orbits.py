@@ -2,12 +2,10 @@
 Snakemake on a tiny config of their own (a temporary copy of the project, as in
 test_pipeline.py): CF-clean files, and a change of one entry reruns only it."""
 
-import re
-
 import pytest
 import yaml
 
-from tiny_project import copy_project, run_snakemake
+from tiny_project import copy_project, dry_run_counts, run_snakemake, write_config
 
 FIXED = {"kbN": 1.045475e12, "mu": 5.3e-2, "fp": 3.1e-2, "b": 0.25, "x0": 0.5}
 SETTINGS = {"transient_periods": 20, "sampled_periods": 24, "steps_per_period": 128,
@@ -30,17 +28,6 @@ CONFIG = {
                "settings": dict(ORBIT_SETTINGS)},  # not one object: YAML would alias it
     },
 }
-
-
-def write_config(work, config):
-    (work / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
-
-
-def dry_run_counts(work):
-    proc = run_snakemake(work, "-n", "-q", "rules")
-    return {rule: int(n) for rule, n in re.findall(r"^(\w+)\s+(\d+)\s*$",
-                                                    proc.stdout + proc.stderr, flags=re.M)
-            if rule != "total"}
 
 
 @pytest.fixture(scope="module")

@@ -43,3 +43,20 @@ def run_snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.C
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {args} failed:\n{proc.stdout}\n{proc.stderr}")
     return proc
+
+
+def write_config(workdir: Path, config: dict) -> None:
+    """Replace the copy's config/config.yaml by ``config``."""
+    import yaml
+
+    (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+
+
+def dry_run_counts(workdir: Path) -> dict[str, int]:
+    """Jobs a dry run would execute, per rule (empty when there is nothing to do)."""
+    import re
+
+    proc = run_snakemake(workdir, "-n", "-q", "rules")
+    return {rule: int(n) for rule, n in re.findall(r"^(\w+)\s+(\d+)\s*$",
+                                                    proc.stdout + proc.stderr, flags=re.M)
+            if rule != "total"}
