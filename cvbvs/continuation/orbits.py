@@ -17,7 +17,9 @@ import numpy as np
 from ..model.dimensionless import OVERRIDABLE, coefficients
 from ..model.profile import ProfileError, load_profile
 from ..model.system import assemble, static_equilibrium
+from ..solve.integrate import Stepper
 from ..solve.shooting import PeriodMap, shoot
+from ..solve.stability import steps_problem
 from . import amplitude as amp
 from .arclength import switch_at_doubling, trace_branch
 from .branch import BifurcationPoint, Branch, ContinuationSettings
@@ -62,9 +64,16 @@ class OrbitFamily:
         p = float(p)
         if p not in self._maps:
             s = self.settings
-            self._maps[p] = PeriodMap(self.system_at(p), steps_per_period=s.steps_per_period,
+            system = self.system_at(p)
+            # one stepper, built once and checked with itself (PeriodMap would build a
+            # second for its check: 2/3 of a map's set-up, paid three times an iteration)
+            stepper = Stepper.build(system, system.period / s.steps_per_period, s.method)
+            problem = steps_problem(system, s.method, s.steps_per_period, stepper)
+            if problem:
+                raise ProfileError(f"continuation.steps_per_period: {problem}")
+            self._maps[p] = PeriodMap(system, steps_per_period=s.steps_per_period,
                                       method=s.method, poincare_phase=s.poincare_phase,
-                                      bound=s.bound)
+                                      bound=s.bound, stepper=stepper)
             while len(self._maps) > CACHED_MAPS:
                 self._maps.popitem(last=False)
         self._maps.move_to_end(p)
@@ -102,6 +111,8 @@ def continue_orbits(profile, overrides: dict[str, Any], parameter: str, start: f
     traced by pseudo-arclength towards ``stop`` until a parameter bound, max_points, or a
     failure (``Branch.stop_reason``).  ``overrides`` fixes the other parameters."""
     family = OrbitFamily(profile, overrides, parameter, settings)
+    for value in (start, stop):  # a bad value or clash is named here, not met as a failure
+        family.system_at(value)
     z = family.starting_state(start, periods, z0)
     branch = trace_branch(family, parameter, z, start, stop, periods=periods,
                           settings=settings)
