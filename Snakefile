@@ -15,6 +15,7 @@ include: "workflow/rules/analyse.smk"
 include: "workflow/rules/maps.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/basins.smk"
+include: "workflow/rules/continuation.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/book.smk"
 include: "workflow/rules/paper_book.smk"
@@ -25,6 +26,7 @@ rule all:
         analysed=all_analysed(),
         tables=all_tables(),
         figures=all_figures(),
+        orbits=all_orbit_figures(),
         book=all_book(),
         paper_book=paper_book(),
     default_target: True

@@ -35,6 +35,7 @@ use rule claims as paper_claims with:
     priority: PRIORITY["paper_results"]
     input:
         analysed=claims_inputs(is_paper_study),
+        orbits=[],  # the paper's book judges the jump claims on its sweeps alone
         code=PAPER_SOURCES,
     output:
         paths.PAPER_CLAIMS,
