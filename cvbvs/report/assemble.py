@@ -200,6 +200,8 @@ def _configured_figure(data: BookData, kind: str, stem: str) -> bool:
         return stem in data.maps
     if kind == "continuation":
         return f"{stem}-up" in data.continuations
+    if kind == "orbits":
+        return True  # the orbits chapter reads every continuation folder of the results
     return multistability.has_starts(data.params["studies"])  # a basin needs a study's starts
 
 
@@ -231,7 +233,8 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
         shutil.copy2(in_results(results, paths.figure_stem(name) + ".png"),
                      out / "figures" / f"{name}.png")
     # the figures of "Where the dynamics live" and "Periodic orbits and their bifurcations"
-    for kind in ("maps", "continuation", "basins", "orbits"):
+    # (the paper's book has no continuation of orbits: none is a study of the paper)
+    for kind in ("maps", "continuation", "basins") + (() if paper_book else ("orbits",)):
         for png in sorted((results / "figures" / kind).glob("*.png")):
             if not _configured_figure(data, kind, png.stem):
                 continue
@@ -258,7 +261,7 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
         if stem == "dynamics":
             return bool(data.maps or data.continuations)
         if stem == "orbits":
-            return bool(orbits.orbit_folders(results))
+            return not paper_book and bool(orbits.orbit_folders(results))
         if stem.startswith("studies/"):
             return stem.split("/", 1)[1] in present
         for key, page in CHAPTER_PAGES.items():
