@@ -11,3 +11,7 @@ rerun-incomplete: true
 # the dry run printed 31 785 lines.  What is left is the job count per rule and the
 # "N of M steps done" progress; a batch job's log counts its values ([k/n] key: status).
 quiet: [rules]
+# Run `run:` jobs in threads of the main process, where they hand their command to warm worker
+# processes (cvbvs/pipeline/workers.py): without it each per-value job would start a process
+# of its own (~0.3 s of CPU against ~0.03 s of work, README "Where the time goes").
+force-use-threads: true

@@ -3,8 +3,6 @@
 
 
 rule basin:
-    conda:
-        ENV
     input:
         core=CORE_FINGERPRINT,
         kernel=KERNEL,
@@ -17,14 +15,12 @@ rule basin:
         "logs/basins/{name}.log",
     wildcard_constraints:
         name="[^/]+",
-    shell:
-        "CVBVS_AOT_DIR=$(dirname {input.kernel}) python -m cvbvs basin --job {params.job:q} "
-        "-o {output} 2> {log}"
+    run:
+        run_command("cvbvs.cli", ["basin", "--job", params.job, "-o", output[0]], log[0],
+                    kernel=input.kernel)
 
 
 rule basin_figure:
-    conda:
-        ENV
     input:
         data=paths.basin_file("{name}"),
         code=PLOT_SOURCES,
@@ -35,6 +31,6 @@ rule basin_figure:
         "logs/figures/basins/{name}.log",
     wildcard_constraints:
         name="[^/]+",
-    shell:
-        "python -m cvbvs.plots figure basin $(dirname {output.png:q})/{wildcards.name} "
-        "{input.data} > {log} 2>&1"
+    run:
+        run_command("cvbvs.plots.__main__", ["figure", "basin", output.png[:-4], input.data],
+                    log[0])

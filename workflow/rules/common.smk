@@ -100,6 +100,31 @@ def priority_of(stage):
     raised to the paper's when the study is one of the paper's."""
     return lambda w: PRIORITY[f"paper_{stage}" if is_paper_study(w.study) else stage]
 
+
+# Warm workers (cvbvs/pipeline/workers.py): a job that runs a command of the package hands it
+# to one of `cores` worker processes that imported the package once, instead of starting
+# Python afresh (~0.3 s of CPU per job against ~0.03 s of work for a settled value).  Its
+# rule's `run:` block runs in a thread of this process because the profile sets
+# force-use-threads; without it Snakemake spawns a process per `run:` job, which is correct
+# but slow (a warning says so at the start).
+def run_command(module, argv, log, kernel=None):
+    """``python -m module *argv`` for a job, stdout and stderr to ``log``; ``kernel``: the
+    compiled kernel the command loads (CVBVS_AOT_DIR)."""
+    from cvbvs.pipeline import workers
+
+    env = {aot.ENV_VAR: os.path.abspath(os.path.dirname(kernel))} if kernel else {}
+    # a job Snakemake spawned as a process of its own runs the command there: a pool would
+    # start for this one job
+    processes = 0 if workflow.subprocess_exec else workflow.cores
+    flat = [str(x) for a in argv for x in (a if isinstance(a, list) else [a])]  # input lists
+    workers.run(module, flat, log, env, processes=processes)
+
+
+onstart:
+    if not workflow.use_threads:
+        print("cvbvs: force-use-threads is off (is profiles/default in use?): every per-value "
+              "job starts a process of its own, several times slower", file=sys.stderr)
+
 KERNEL_DIR = paths.KERNEL_DIR
 if config["kernel"] == "aot":
     KERNEL = f"{KERNEL_DIR}/{aot.module_name()}{EXTENSION_SUFFIXES[0]}"

@@ -26,8 +26,6 @@ def all_orbit_figures():
 
 rule continue_orbits:
     priority: PRIORITY["batches"]
-    conda:
-        ENV
     input:
         core=CORE_FINGERPRINT,
         kernel=KERNEL,
@@ -41,15 +39,13 @@ rule continue_orbits:
         paths.log_file("orbits", "{name}"),
     wildcard_constraints:
         name=paths.STUDY_NAME,
-    shell:
-        "CVBVS_AOT_DIR=$(dirname {input.kernel:q}) python -m cvbvs continue "
-        "--name {wildcards.name:q} --job {params.job:q} -o {output:q} 2> {log:q}"
+    run:
+        run_command("cvbvs.cli", ["continue", "--name", wildcards.name, "--job", params.job,
+                                  "-o", output[0]], log[0], kernel=input.kernel)
 
 
 rule orbits_figure:
     priority: PRIORITY["results"]
-    conda:
-        ENV
     input:
         orbits=paths.orbits_dir("{name}"),
         sweeps=lambda w: orbit_sweep_inputs(w.name),
@@ -61,6 +57,6 @@ rule orbits_figure:
         paths.log_file("figures", "orbits", "{name}"),
     wildcard_constraints:
         name=paths.STUDY_NAME,
-    shell:
-        "python -m cvbvs.plots figure orbits $(dirname {output.png:q})/{wildcards.name} "
-        "{input.orbits:q} {input.sweeps:q} > {log:q} 2>&1"
+    run:
+        run_command("cvbvs.plots.__main__", ["figure", "orbits", output.png[:-4],
+                                             input.orbits, input.sweeps], log[0])

@@ -4,8 +4,6 @@
 
 rule figure:
     priority: lambda w: PRIORITY["paper_results" if w.name in PAPER_FIGURE_NAMES else "results"]
-    conda:
-        ENV
     input:
         data=lambda w: figure_inputs(w.name),
         code=PLOT_SOURCES,
@@ -16,14 +14,12 @@ rule figure:
         "logs/figures/{name}.log",
     wildcard_constraints:
         name="[A-Za-z0-9_.-]+",
-    shell:
-        "python -m cvbvs.plots paper {wildcards.name} $(dirname {output.png:q})/{wildcards.name} "
-        "--inputs {input.data:q} > {log:q} 2>&1"
+    run:
+        run_command("cvbvs.plots.__main__", ["paper", wildcards.name, output.png[:-4],
+                                             "--inputs", input.data], log[0])
 
 
 rule regime_map_figure:
-    conda:
-        ENV
     input:
         data=paths.map_file("{study}"),
         code=PLOT_SOURCES,
@@ -34,15 +30,13 @@ rule regime_map_figure:
         "logs/figures/maps/{study}.log",
     wildcard_constraints:
         study=paths.STUDY_NAME,
-    shell:
-        "python -m cvbvs.plots figure regime_map $(dirname {output.png:q})/{wildcards.study} "
-        "{input.data:q} > {log:q} 2>&1"
+    run:
+        run_command("cvbvs.plots.__main__", ["figure", "regime_map", output.png[:-4],
+                                             input.data], log[0])
 
 
 rule continuation_figure:
     """The upward and downward sweeps of a ``continuation: both`` study, overlaid."""
-    conda:
-        ENV
     input:
         data=lambda w: continuation_inputs(w.name),
         code=PLOT_SOURCES,
@@ -53,6 +47,6 @@ rule continuation_figure:
         "logs/figures/continuation/{name}.log",
     wildcard_constraints:
         name="[^/]+",
-    shell:
-        "python -m cvbvs.plots figure continuation $(dirname {output.png:q})/{wildcards.name} "
-        "{input.data:q} > {log:q} 2>&1"
+    run:
+        run_command("cvbvs.plots.__main__", ["figure", "continuation", output.png[:-4],
+                                             input.data], log[0])

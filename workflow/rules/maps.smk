@@ -7,8 +7,6 @@
 
 rule map_cells:
     priority: PRIORITY["batches"]
-    conda:
-        ENV
     input:
         core=CORE_FINGERPRINT,
         kernel=KERNEL,
@@ -27,9 +25,9 @@ rule map_cells:
         study=paths.STUDY_NAME,
         omega="[^/]+",
         batch="b[0-9]+",
-    shell:
-        "CVBVS_AOT_DIR=$(dirname {input.kernel:q}) python -m cvbvs batch --job {params.job:q} "
-        "--cells {params.study:q} -o {output:q} 2> {log:q}"
+    run:
+        run_command("cvbvs.cli", ["batch", "--job", params.job, "--cells", params.study,
+                                  "-o", output[0]], log[0], kernel=input.kernel)
 
 
 def map_cells_files(wildcards):

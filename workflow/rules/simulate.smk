@@ -43,8 +43,6 @@ rule simulate_batch:
     """Several points in one process (a study's ``batch``, or a continuation chain): one
     .npz per point in the batch's directory."""
     priority: PRIORITY["batches"]
-    conda:
-        ENV
     input:
         core=CORE_FINGERPRINT,
         kernel=KERNEL,
@@ -60,16 +58,14 @@ rule simulate_batch:
         study=paths.STUDY_NAME,
         omega="[^/]+",
         batch="b[0-9]+",
-    shell:
-        "CVBVS_AOT_DIR=$(dirname {input.kernel:q}) python -m cvbvs batch --job {params.job:q} "
-        "-o {output:q} 2> {log:q}"
+    run:
+        run_command("cvbvs.cli", ["batch", "--job", params.job, "-o", output[0]], log[0],
+                    kernel=input.kernel)
 
 
 rule simulate_value:
     """One point: writes Poincare samples, the dense record and the status to a light .npz."""
     priority: priority_of("values")
-    conda:
-        ENV
     input:
         core=CORE_FINGERPRINT,
         kernel=KERNEL,
@@ -85,6 +81,6 @@ rule simulate_value:
         study=paths.STUDY_NAME,
         omega="[^/]+",
         key="[^/]+",
-    shell:
-        "CVBVS_AOT_DIR=$(dirname {input.kernel:q}) python -m cvbvs point --job {params.job:q} "
-        "-q -o {output:q} 2> {log:q}"
+    run:
+        run_command("cvbvs.cli", ["point", "--job", params.job, "-q", "-o", output[0]], log[0],
+                    kernel=input.kernel)

@@ -1,0 +1,149 @@
+"""Warm worker processes for the workflow's many short jobs.
+
+A per-value job run as a process of its own spends ~0.85 s starting Python and importing
+numpy and the package, against ~0.01-0.06 s simulating (measured on the 2-core reference
+machine, ``python -X importtime -m cvbvs point --job ...``); a figure pays ~1.5 s for
+matplotlib and xarray.  With the paper's 1 601 values and 50 figures that start-up was most
+of ``make paper``.
+
+Here a rule's ``run:`` block (executed in a thread of Snakemake's main process: the profile
+sets ``force-use-threads``) hands its command line to a pool of worker processes that import
+the package once.  Snakemake still sees one job per value, with its own log, priority, cache
+check and rerun; only the process that runs the command is reused.  A task runs exactly the
+command line the job would run in a shell (``python -m <module> <argv>``), so the two paths
+give the same files; ``tests/test_workers.py`` compares them.
+
+Isolation between tasks: each task gets its own environment variables, warning filters and
+matplotlib settings (restored afterwards), its own log for stdout and stderr, and closes its
+figures.  A task that raises writes its traceback to the log and fails the job; a worker
+that dies (a segfault, the OOM killer) fails its job and the pool is rebuilt for the next.
+"""
+
+from __future__ import annotations
+
+import atexit
+import contextlib
+import importlib
+import multiprocessing
+import os
+import sys
+import threading
+import traceback
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from typing import Mapping, Sequence
+
+#: Thread counts of the linear-algebra libraries in a worker: one, as Snakemake sets them
+#: for a one-thread shell job (its ``threads`` default).
+SINGLE_THREADED = {name: "1" for name in (
+    "OMP_NUM_THREADS", "GOTO_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+    "VECLIB_MAXIMUM_THREADS", "NUMEXPR_NUM_THREADS")}
+#: Tasks before a worker is replaced by a fresh one (bounds what a long run could leak;
+#: a replacement costs one start-up, ~1 s, per this many jobs).
+TASKS_PER_WORKER = 500
+
+_pool: ProcessPoolExecutor | None = None
+_pool_size = 0
+_lock = threading.Lock()
+
+
+class TaskFailed(RuntimeError):
+    """A command run in a worker exited with a non-zero status (its log says why)."""
+
+
+def _initialise() -> None:
+    os.environ.update(SINGLE_THREADED)
+    import matplotlib
+
+    matplotlib.use("Agg")  # before any pyplot import, as `python -m cvbvs.plots` does
+
+
+@contextlib.contextmanager
+def _isolated(env: Mapping[str, str]):
+    """Run one task with ``env`` set and the process-wide state it may change restored."""
+    import warnings
+
+    import matplotlib
+
+    saved = {key: os.environ.get(key) for key in env}
+    os.environ.update(env)
+    try:
+        with warnings.catch_warnings(), matplotlib.rc_context():
+            yield
+    finally:
+        import matplotlib.pyplot as plt
+
+        plt.close("all")
+        for key, value in saved.items():
+            if value is None:
+                os.environ.pop(key, None)
+            else:
+                os.environ[key] = value
+
+
+def run_command(module: str, argv: Sequence[str], log: str | None = None,
+                env: Mapping[str, str] | None = None) -> int:
+    """``python -m module *argv`` in this process, stdout and stderr to ``log`` (appended
+    to nothing: the log is rewritten, as a shell redirection does); the exit status."""
+    stream = open(log, "w") if log else open(os.devnull, "w")
+    with stream, contextlib.redirect_stdout(stream), contextlib.redirect_stderr(stream):
+        try:
+            with _isolated(env or {}):
+                status = importlib.import_module(module).main(list(argv))
+        except SystemExit as stop:  # argparse, or a command's own sys.exit
+            status = stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
+            if not isinstance(stop.code, (int, type(None))):
+                print(stop.code, file=sys.stderr)
+        except BaseException:  # the job fails; its log keeps the traceback
+            traceback.print_exc()
+            status = 1
+        sys.stdout.flush()
+    return int(status or 0)
+
+
+def _get_pool(processes: int) -> ProcessPoolExecutor:
+    global _pool, _pool_size
+    with _lock:
+        if _pool is None or _pool_size != processes:
+            if _pool is not None:
+                _pool.shutdown(wait=False, cancel_futures=True)
+            # spawn, not fork: the main process runs threads, and a forked lock may be held
+            _pool = ProcessPoolExecutor(max_workers=processes, initializer=_initialise,
+                                        mp_context=multiprocessing.get_context("spawn"),
+                                        max_tasks_per_child=TASKS_PER_WORKER)
+            _pool_size = processes
+        return _pool
+
+
+def _discard_pool(pool: ProcessPoolExecutor) -> None:
+    global _pool
+    with _lock:
+        if _pool is pool:
+            _pool = None
+    pool.shutdown(wait=False, cancel_futures=True)
+
+
+@atexit.register
+def _shutdown() -> None:
+    if _pool is not None:
+        _pool.shutdown(wait=True, cancel_futures=True)
+
+
+def run(module: str, argv: Sequence[str], log: str | None = None,
+        env: Mapping[str, str] | None = None, processes: int = 0) -> None:
+    """Run ``python -m module *argv`` for a job: in a warm worker when ``processes`` > 0
+    (the pool's size: the workflow's cores), else in this process; raises
+    :class:`TaskFailed` on a non-zero exit status."""
+    if processes <= 0:
+        status = run_command(module, argv, log, env)
+    else:
+        pool = _get_pool(processes)
+        try:
+            status = pool.submit(run_command, module, list(argv), log, dict(env or {})).result()
+        except BrokenProcessPool:
+            _discard_pool(pool)
+            raise TaskFailed(f"python -m {module}: its worker process died "
+                             f"(see {log or 'the output above'})") from None
+    if status:
+        raise TaskFailed(f"python -m {module} exited with status {status}"
+                         + (f"; see {log}" if log else ""))
