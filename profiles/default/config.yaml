@@ -15,3 +15,7 @@ quiet: [rules]
 # processes (cvbvs/pipeline/workers.py): without it each per-value job would start a process
 # of its own (~0.3 s of CPU against ~0.03 s of work, README "Where the time goes").
 force-use-threads: true
+# Rank ready jobs by priority only: by default the greedy scheduler also sums the sizes of
+# every ready job's input files each round (no temp files here, so it ranks nothing), which
+# with ~2 000 ready per-value jobs was a fifth of the main process's CPU (cProfile).
+scheduler-greedy-omit-prioritize-by-temp-and-input: true

@@ -121,6 +121,12 @@ def run_command(module, argv, log, kernel=None):
 
 
 onstart:
+    # Snakemake's local job-rate limiter (default 100 jobs/s) re-arms a 1 s timer after every
+    # scheduling round, so the rounds multiply with the jobs done, each over every ready job:
+    # 13 401 rounds for 1 693 jobs of the paper's config, most of the main process's CPU
+    # (cProfile; snakemake/snakemake#3744).  Jobs run here are bounded by -j already.
+    if workflow.local_exec and getattr(workflow.scheduler, "job_rate_limiter", None):
+        workflow.scheduler.job_rate_limiter = None
     if not workflow.use_threads:
         print("cvbvs: force-use-threads is off (is profiles/default in use?): every per-value "
               "job starts a process of its own, several times slower", file=sys.stderr)
