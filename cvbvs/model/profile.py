@@ -21,6 +21,7 @@ study sets them there.  Loading validates every field and names the one that is 
 from __future__ import annotations
 
 import copy
+import json
 import math
 from dataclasses import dataclass
 from importlib import resources
@@ -30,6 +31,10 @@ from typing import Any, Mapping
 import yaml
 
 from . import yamlfile
+
+
+#: to_yaml's results by profile: a map batch writes the same profile into each of its values
+_YAML: dict[str, str] = {}
 
 
 class ProfileError(ValueError):
@@ -241,8 +246,12 @@ class Profile:
         }
 
     def to_yaml(self) -> str:
-        """The profile as YAML, for an output's provenance."""
-        return yaml.safe_dump(self.to_dict(), sort_keys=False)
+        """The profile as YAML, for an output's provenance (every value's file stores it)."""
+        data = self.to_dict()
+        key = json.dumps(data, default=str)  # ~0.05 ms; PyYAML's dump takes ~8 ms a value
+        if key not in _YAML:
+            _YAML[key] = yaml.safe_dump(data, sort_keys=False)
+        return _YAML[key]
 
     def replace(self, **sections: Mapping[str, Any]) -> "Profile":
         """A new, re-validated profile with some sections' keys updated.
