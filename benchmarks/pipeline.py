@@ -19,6 +19,13 @@ below, ``kernel_shooting_ms_per_value`` and ``kernel_no_shooting_ms_per_value`` 
 ``kernel_ms_per_value`` and ``label_agreement`` are those of the config's own settings), and
 ``label_agreement_<other>`` / ``samples_agree_<other>`` of the other one.
 
+``--workers``: the paper's whole run (``config/paper.yaml``'s studies, figures and book) with a
+process per job (``workers: process``) and with warm workers (cvbvs/pipeline/workers.py), from
+clean in the same invocation; every per-value file must be equal bit for bit (its wall-clock
+times excepted) and every table byte for byte.  Last line: ``RESULT warm_s=<wall>
+process_s=<wall> speedup_warm=<ratio> values=<n> values_identical=<n> tables=<n>
+tables_identical=<n>``.
+
 ``--paper``: the paper's studies (config/config.yaml, ``only`` the four sweeps, convergence
 and the examples) run from clean at -j2 in two scratch copies, ``stop: fixed`` then ``stop:
 settled`` (the kernel compiled once, untimed), up to the analysed datasets and tables (figures,
@@ -401,6 +408,54 @@ def measure_paper(workdir: str | None = None, trim: int | None = None,
           f"samples_agree={cmp['samples_agree']:.4f}")
 
 
+def same_values(a: Path, b: Path) -> tuple[int, int]:
+    """(values, values equal): every per-value file's arrays bit for bit, and its metadata but
+    for the wall-clock times."""
+    def load(path):
+        data = np.load(path)
+        meta = json.loads(str(data["meta"]))
+        meta.pop("kernel_seconds", None)
+        if isinstance(meta.get("starts"), dict):
+            meta["starts"].pop("kernel_seconds", None)
+        return {k: data[k] for k in data.files if k != "meta"}, meta
+
+    n = same = 0
+    for f in sorted((a / "sims").rglob("*.npz")):
+        n += 1
+        (xa, ma), (xb, mb) = load(f), load(b / f.relative_to(a))
+        same += int(ma == mb and xa.keys() == xb.keys()
+                    and all(np.array_equal(xa[k], xb[k], equal_nan=True) for k in xa))
+    return n, same
+
+
+def measure_workers(trim: int | None = None) -> None:
+    """The paper's whole run (figures and book included, the compiled kernel excepted) with a
+    process per job (``workers: process``, what the shell rules ran) and with warm workers,
+    from clean in two scratch copies; then the two trees compared value by value and the
+    tables byte for byte."""
+    with tempfile.TemporaryDirectory() as tmp:
+        runs = {}
+        for mode in ("process", "warm"):
+            where = Path(tmp) / mode
+            where.mkdir()
+            prepare({**paper_config("settled", trim), "workers": mode}, where, book=True)
+            runs[mode] = where
+        compile_s = snakemake(runs["process"], "-j2", kernel_target(runs["process"]))
+        shutil.copytree(runs["process"] / "results", runs["warm"] / "results")
+        out = {}
+        for mode, where in runs.items():
+            out[mode] = snakemake(where, "-j2")
+            print(f"{mode:8s} {out[mode]:.1f} s (the kernel compiled before: {compile_s:.1f} s)",
+                  flush=True)
+        n, same = same_values(runs["process"] / "results", runs["warm"] / "results")
+        tables = sorted((runs["process"] / "results" / "tables").glob("*"))
+        tables_same = sum((runs["warm"] / "results" / "tables" / t.name).read_bytes()
+                          == t.read_bytes() for t in tables)
+    print(f"RESULT warm_s={out['warm']:.1f} process_s={out['process']:.1f} "
+          f"speedup_warm={out['process'] / out['warm']:.2f} values={n} values_identical={same} "
+          f"tables={len(tables)} tables_identical={tables_same}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--values", type=int, default=139,
@@ -418,7 +473,12 @@ def main() -> None:
                              "simulated in-process (no pipeline): labels, samples, kernel")
     parser.add_argument("--studies", nargs="+",
                         help="--paper-values: these studies instead (e.g. the maps)")
+    parser.add_argument("--workers", action="store_true",
+                        help="the paper's run with warm workers against a process per job")
     args = parser.parse_args()
+    if args.workers:
+        measure_workers(args.trim)
+        return
     if args.paper_values:
         compare_paper_values(args.trim, args.studies)
         return

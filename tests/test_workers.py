@@ -34,9 +34,10 @@ def test_a_value_in_a_worker_equals_its_own_process(tmp_path, pool):
     own, warm = tmp_path / "own.npz", tmp_path / "warm.npz"
     subprocess.run([sys.executable, "-m", "cvbvs", "point", "--job", JOB, "-q", "-o", str(own)],
                    check=True)
-    for attempt in range(2):  # twice in the same worker: no state carried over
+    runs = [dict(processes=pool)] * 2 + [dict(own_process=True)]  # twice in the same worker:
+    for how in runs:                                              # no state carried over
         workers.run("cvbvs.cli", ["point", "--job", JOB, "-q", "-o", str(warm)],
-                    log=str(tmp_path / "log"), processes=pool)
+                    log=str(tmp_path / "log"), **how)
         arrays, meta = _load(warm)
         ref_arrays, ref_meta = _load(own)
         assert meta == ref_meta

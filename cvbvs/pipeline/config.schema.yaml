@@ -14,6 +14,14 @@ properties:
     type: string
     enum: [aot, jit]
     default: aot
+  workers:
+    description: >-
+      where a job's command runs: warm (worker processes that imported the package once,
+      cvbvs/pipeline/workers.py) or process (a Python process per job, as a shell rule
+      would: the baseline of benchmarks/pipeline.py --workers; the same files)
+    type: string
+    enum: [warm, process]
+    default: warm
   only:
     description: >-
       run only these studies (names of entries of `studies`); every study is still validated

@@ -129,12 +129,27 @@ def _shutdown() -> None:
         _pool.shutdown(wait=True, cancel_futures=True)
 
 
+def run_process(module: str, argv: Sequence[str], log: str | None = None,
+                env: Mapping[str, str] | None = None) -> int:
+    """``python -m module *argv`` as a process of its own (what a shell rule runs)."""
+    import subprocess
+
+    stream = open(log, "w") if log else open(os.devnull, "w")
+    with stream:
+        return subprocess.run([sys.executable, "-m", module, *argv], stdout=stream,
+                              stderr=subprocess.STDOUT,
+                              env={**os.environ, **SINGLE_THREADED, **(env or {})}).returncode
+
+
 def run(module: str, argv: Sequence[str], log: str | None = None,
-        env: Mapping[str, str] | None = None, processes: int = 0) -> None:
+        env: Mapping[str, str] | None = None, processes: int = 0,
+        own_process: bool = False) -> None:
     """Run ``python -m module *argv`` for a job: in a warm worker when ``processes`` > 0
-    (the pool's size: the workflow's cores), else in this process; raises
-    :class:`TaskFailed` on a non-zero exit status."""
-    if processes <= 0:
+    (the pool's size: the workflow's cores), in a process of its own with ``own_process``,
+    else in this process; raises :class:`TaskFailed` on a non-zero exit status."""
+    if own_process:
+        status = run_process(module, argv, log, env)
+    elif processes <= 0:
         status = run_command(module, argv, log, env)
     else:
         pool = _get_pool(processes)

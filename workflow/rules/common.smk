@@ -117,7 +117,8 @@ def run_command(module, argv, log, kernel=None):
     # start for this one job
     processes = 0 if workflow.subprocess_exec else workflow.cores
     flat = [str(x) for a in argv for x in (a if isinstance(a, list) else [a])]  # input lists
-    workers.run(module, flat, log, env, processes=processes)
+    workers.run(module, flat, log, env, processes=processes,
+                own_process=config["workers"] == "process")
 
 
 onstart:
