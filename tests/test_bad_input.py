@@ -57,7 +57,8 @@ def _profile(section, **changes):
 CASES = {
     "unknown-top-level-key": (_top(colour="red"), None,
                               "colour: unknown top-level key",
-                              "allowed: ['kernel', 'only', 'settings', 'studies', 'basins', 'continuation']"),
+                              "allowed: ['kernel', 'workers', 'only', 'settings', 'studies', 'basins', "
+                              "'continuation']"),
     "unknown-study-key": (_study("kbN", colour="red"), None,
                           "studies.kbN.colour: unknown key",
                           "allowed: ['batch', 'continuation', 'description', "),
@@ -74,6 +75,7 @@ CASES = {
     "unknown-parameter": (_study("kbN", parameter="speed"), None, "studies.kbN.parameter",
                           "must be one of ['kbN', 'kbL', 'mu', "),
     "unknown-kernel": (_top(kernel="gpu"), None, "kernel", "must be one of ['aot', 'jit']"),
+    "unknown-workers": (_top(workers="threads"), None, "workers", "must be one of ['warm', 'process']"),
     "unknown-method": (_settings(method="euler"), None, "settings.method",
                        "must be one of ['etdrk4', 'rk4']"),
     "unknown-option": (_study("kbN", options={"colour": "red"}), None,
@@ -178,7 +180,7 @@ CASES = {
 @pytest.mark.parametrize("case", list(CASES))
 def test_bad_input_is_rejected_before_any_job(tmp_path, case):
     change, write_profile, field, allowed = CASES[case]
-    work = copy_project(tmp_path, items=("Snakefile", "workflow", "cvbvs"))
+    work = copy_project(tmp_path, items=("Snakefile", "workflow", "cvbvs"), kernel=False)
     path = work / "config" / "config.yaml"
     config = yaml.safe_load(path.read_text())
     change(config)

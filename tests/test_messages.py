@@ -63,7 +63,7 @@ def test_a_profile_syntax_error_names_the_line_and_column(tmp_path):
 def test_snakemake_names_the_line_of_a_syntax_error_in_the_config(tmp_path):
     from tiny_project import copy_project, run_snakemake
 
-    work = copy_project(tmp_path, items=("Snakefile", "workflow", "cvbvs"))
+    work = copy_project(tmp_path, items=("Snakefile", "workflow", "cvbvs"), kernel=False)
     (work / "config" / "config.yaml").write_text("studies:\n  kbN: [\n")
     proc = run_snakemake(work, "-n", "-j1", check=False)
     assert proc.returncode != 0
@@ -137,7 +137,7 @@ def test_a_string_that_is_no_number_of_the_kind_is_refused_naming_the_field(sett
 def test_snakemake_accepts_a_nested_config_number(tmp_path):
     from tiny_project import copy_project, run_snakemake
 
-    work = copy_project(tmp_path, items=("Snakefile", "workflow", "cvbvs"))
+    work = copy_project(tmp_path, items=("Snakefile", "workflow", "cvbvs"), kernel=False)
     proc = run_snakemake(work, "-n", "-j1", "--config",
                          "settings={steps_per_period: 256, dense_per_period: 16}", check=False)
     assert proc.returncode == 0, proc.stderr

@@ -136,17 +136,21 @@ def test_editing_one_study_reruns_exactly_its_jobs(project):
 
 
 def edited(path: Path):
-    """Context: append a comment to a source file (a real content change), then restore."""
+    """Context: append a comment to a source file (a real content change), then restore it,
+    its time stamp too (the session's compiled kernel, copied in, has no checksums recorded
+    that would tell Snakemake a restored kernels.py is unchanged)."""
     import contextlib
+    import os
 
     @contextlib.contextmanager
     def change():
-        original = path.read_text()
+        original, stamp = path.read_text(), path.stat()
         path.write_text(original + "\n# an edit\n")
         try:
             yield
         finally:
             path.write_text(original)
+            os.utime(path, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))
 
     return change()
 

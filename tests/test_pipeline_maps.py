@@ -142,7 +142,7 @@ def test_a_new_omega_row_runs_only_its_batch(project):
 def test_slurm_profile_groups_jobs_in_a_dry_run(tmp_path):
     """The SLURM profile (profiles/slurm) on a config of many per-value jobs: a dry run
     plans one SLURM job per 50 of them (group "values") and per 8 batches."""
-    work = copy_project(tmp_path)
+    work = copy_project(tmp_path, kernel=False)
     config = {"kernel": "aot", "settings": SETTINGS, "studies": {
         "many": {"profile": "literal", "parameter": "kbN",
                  "grid": {"step": 1.4725e10, "first": 2, "last": 121}, "omegas": [1.95]},

@@ -126,7 +126,7 @@ def test_duplicate_keys_in_a_profile_are_an_error_with_the_line(tmp_path):
 def test_a_duplicated_study_stops_snakemake_before_any_job(tmp_path):
     from tiny_project import copy_project, run_snakemake
 
-    work = copy_project(tmp_path, items=("Snakefile", "workflow", "cvbvs"))
+    work = copy_project(tmp_path, items=("Snakefile", "workflow", "cvbvs"), kernel=False)
     extra = tmp_path / "more.yaml"
     extra.write_text("studies:\n  kbN: {profile: literal}\n  kbN: {profile: diagnostic}\n")
     proc = run_snakemake(work, "-n", "-j1", "--configfile", str(extra), check=False)

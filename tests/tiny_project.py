@@ -13,7 +13,29 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def copy_project(dest: Path, items=("Snakefile", "workflow", "cvbvs", "profiles")) -> Path:
+_KERNELS: list[Path] = []
+
+
+def compiled_kernels() -> Path:
+    """A folder with this checkout's ahead-of-time kernel, built once per test session: each
+    copy of the project would otherwise compile it in its first run (60-90 s of CPU)."""
+    if not _KERNELS:
+        import atexit
+        import tempfile
+
+        folder = Path(tempfile.mkdtemp(prefix="cvbvs-test-kernels-"))
+        atexit.register(shutil.rmtree, folder, True)
+        subprocess.run([sys.executable, "-m", "cvbvs.solve.aot", str(folder)], check=True,
+                       env={**os.environ, "PYTHONPATH": str(ROOT)}, capture_output=True)
+        _KERNELS.append(folder)
+    return _KERNELS[0]
+
+
+def copy_project(dest: Path, items=("Snakefile", "workflow", "cvbvs", "profiles"),
+                 kernel: bool = True) -> Path:
+    """Copy the project to ``dest``, with the tiny config and (``kernel``, when the package is
+    copied) the compiled kernel in results/kernels: a kernel edit still recompiles, its name
+    carrying the hash of the kernel source."""
     for item in items:
         src = ROOT / item
         if src.is_dir():
@@ -21,6 +43,8 @@ def copy_project(dest: Path, items=("Snakefile", "workflow", "cvbvs", "profiles"
         elif src.exists():
             shutil.copy2(src, dest / item)
     shutil.copytree(ROOT / ".test" / "config", dest / "config")
+    if kernel and "cvbvs" in items:
+        shutil.copytree(compiled_kernels(), dest / "results" / "kernels", dirs_exist_ok=True)
     return dest
 
 
