@@ -23,7 +23,8 @@ below, ``kernel_shooting_ms_per_value`` and ``kernel_no_shooting_ms_per_value`` 
 process per job (``workers: process``) and with warm workers (cvbvs/pipeline/workers.py), from
 clean in the same invocation; every per-value file must be equal bit for bit (its wall-clock
 times excepted) and every table byte for byte.  Last line: ``RESULT warm_s=<wall>
-process_s=<wall> speedup_warm=<ratio> values=<n> values_identical=<n> tables=<n>
+process_s=<wall> speedup_warm=<ratio> warm_cpu_s=<CPU> process_cpu_s=<CPU> cpu_ratio=<ratio>
+values=<n> values_identical=<n> tables=<n>
 tables_identical=<n>``.
 
 ``--paper``: the paper's studies (config/config.yaml, ``only`` the four sweeps, convergence
@@ -408,6 +409,15 @@ def measure_paper(workdir: str | None = None, trim: int | None = None,
           f"samples_agree={cmp['samples_agree']:.4f}")
 
 
+def children_cpu() -> float:
+    """CPU seconds of this process's finished children (a load-independent measure beside
+    the wall time on a shared machine)."""
+    import resource
+
+    use = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return use.ru_utime + use.ru_stime
+
+
 def same_values(a: Path, b: Path) -> tuple[int, int]:
     """(values, values equal): every per-value file's arrays bit for bit, and its metadata but
     for the wall-clock times."""
@@ -442,17 +452,21 @@ def measure_workers(trim: int | None = None) -> None:
             runs[mode] = where
         compile_s = snakemake(runs["process"], "-j2", kernel_target(runs["process"]))
         shutil.copytree(runs["process"] / "results", runs["warm"] / "results")
-        out = {}
+        out, cpu = {}, {}
         for mode, where in runs.items():
+            before = children_cpu()
             out[mode] = snakemake(where, "-j2")
-            print(f"{mode:8s} {out[mode]:.1f} s (the kernel compiled before: {compile_s:.1f} s)",
-                  flush=True)
+            cpu[mode] = children_cpu() - before  # Snakemake and every process it waited for
+            print(f"{mode:8s} {out[mode]:.1f} s, CPU {cpu[mode]:.1f} s (the kernel compiled "
+                  f"before: {compile_s:.1f} s)", flush=True)
         n, same = same_values(runs["process"] / "results", runs["warm"] / "results")
         tables = sorted((runs["process"] / "results" / "tables").glob("*"))
         tables_same = sum((runs["warm"] / "results" / "tables" / t.name).read_bytes()
                           == t.read_bytes() for t in tables)
     print(f"RESULT warm_s={out['warm']:.1f} process_s={out['process']:.1f} "
-          f"speedup_warm={out['process'] / out['warm']:.2f} values={n} values_identical={same} "
+          f"speedup_warm={out['process'] / out['warm']:.2f} warm_cpu_s={cpu['warm']:.1f} "
+          f"process_cpu_s={cpu['process']:.1f} cpu_ratio={cpu['process'] / cpu['warm']:.2f} "
+          f"values={n} values_identical={same} "
           f"tables={len(tables)} tables_identical={tables_same}")
 
 
