@@ -81,3 +81,35 @@ def test_environment_is_the_tasks_own_and_restored(tmp_path):
     import os
 
     assert "CVBVS_WORKER_PROBE" not in os.environ
+
+
+SCRIPT = '''
+from pathlib import Path
+if snakemake.params.fail:  # noqa: F821 (injected, as by Snakemake's script:)
+    raise SystemExit(3)
+Path(snakemake.output[0]).write_text(  # noqa: F821
+    Path(snakemake.input.data).read_text() + snakemake.params.suffix)  # noqa: F821
+'''
+
+
+@pytest.mark.parametrize("how", ["pool", "own_process", "here"])
+def test_a_workflow_script_gets_its_injected_object_wherever_it_runs(tmp_path, pool, how):
+    from types import SimpleNamespace
+
+    script = tmp_path / "script.py"
+    script.write_text(SCRIPT)
+    (tmp_path / "in.txt").write_text("data")
+    where = {"pool": dict(processes=pool), "own_process": dict(own_process=True),
+             "here": {}}[how]
+    for fail in (False, True):
+        injected = SimpleNamespace(input=SimpleNamespace(data=str(tmp_path / "in.txt")),
+                                   output=[str(tmp_path / f"out-{fail}.txt")],
+                                   params=SimpleNamespace(suffix="+", fail=fail), log=[],
+                                   wildcards=SimpleNamespace())
+        if fail:
+            with pytest.raises(workers.TaskFailed, match="status 3"):
+                workers.run_workflow_script(str(script), injected, **where)
+        else:
+            workers.run_workflow_script(str(script), injected, **where)
+    assert (tmp_path / "out-False.txt").read_text() == "data+"
+    assert not (tmp_path / "out-True.txt").exists()

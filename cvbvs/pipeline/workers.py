@@ -1,4 +1,4 @@
-"""Warm worker processes for the workflow's many short jobs.
+"""Warm worker processes for the workflow's many short jobs (commands and scripts).
 
 A per-value job run as a process of its own spends ~0.85 s starting Python and importing
 numpy and the package, against ~0.01-0.06 s simulating (measured on the 2-core reference
@@ -129,6 +129,33 @@ def _shutdown() -> None:
         _pool.shutdown(wait=True, cancel_futures=True)
 
 
+def run_script(path: str, snakemake) -> int:
+    """A workflow script (a rule's ``script:``) run here with ``snakemake``, the object
+    Snakemake would inject (its ``input``, ``output``, ``params``, ``log``, ``wildcards``);
+    the exit status.  The script writes its own log (cvbvs.pipeline.output.script_log); a
+    traceback goes to stderr, as from the script's own process."""
+    import runpy
+
+    try:
+        with _isolated({}):
+            runpy.run_path(path, init_globals={"snakemake": snakemake}, run_name="__main__")
+    except SystemExit as stop:
+        return stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
+    except BaseException:
+        traceback.print_exc()
+        return 1
+    return 0
+
+
+def _script_main(argv: Sequence[str]) -> int:
+    """``python -m cvbvs.pipeline.workers SCRIPT PICKLE``: :func:`run_script` in a process of
+    its own (``workers: process``), the object read from a pickle file."""
+    import pickle
+
+    with open(argv[1], "rb") as stream:
+        return run_script(argv[0], pickle.load(stream))
+
+
 def run_process(module: str, argv: Sequence[str], log: str | None = None,
                 env: Mapping[str, str] | None = None) -> int:
     """``python -m module *argv`` as a process of its own (what a shell rule runs)."""
@@ -141,24 +168,59 @@ def run_process(module: str, argv: Sequence[str], log: str | None = None,
                               env={**os.environ, **SINGLE_THREADED, **(env or {})}).returncode
 
 
+def _in_worker(processes: int, what: str, log: str | None, task, *args) -> int:
+    pool = _get_pool(processes)
+    try:
+        return pool.submit(task, *args).result()
+    except BrokenProcessPool:
+        _discard_pool(pool)
+        raise TaskFailed(f"{what}: its worker process died "
+                         f"(see {log or 'the output above'})") from None
+
+
+def _check(status: int, what: str, log: str | None) -> None:
+    if status:
+        raise TaskFailed(f"{what} exited with status {status}" + (f"; see {log}" if log else ""))
+
+
 def run(module: str, argv: Sequence[str], log: str | None = None,
         env: Mapping[str, str] | None = None, processes: int = 0,
         own_process: bool = False) -> None:
     """Run ``python -m module *argv`` for a job: in a warm worker when ``processes`` > 0
     (the pool's size: the workflow's cores), in a process of its own with ``own_process``,
     else in this process; raises :class:`TaskFailed` on a non-zero exit status."""
+    what = f"python -m {module}"
     if own_process:
         status = run_process(module, argv, log, env)
     elif processes <= 0:
         status = run_command(module, argv, log, env)
     else:
-        pool = _get_pool(processes)
-        try:
-            status = pool.submit(run_command, module, list(argv), log, dict(env or {})).result()
-        except BrokenProcessPool:
-            _discard_pool(pool)
-            raise TaskFailed(f"python -m {module}: its worker process died "
-                             f"(see {log or 'the output above'})") from None
-    if status:
-        raise TaskFailed(f"python -m {module} exited with status {status}"
-                         + (f"; see {log}" if log else ""))
+        status = _in_worker(processes, what, log, run_command, module, list(argv), log,
+                            dict(env or {}))
+    _check(status, what, log)
+
+
+def run_workflow_script(path: str, snakemake, log: str | None = None, processes: int = 0,
+                        own_process: bool = False) -> None:
+    """Run a rule's script with ``snakemake`` (see :func:`run_script`) where :func:`run`
+    would run a command."""
+    what = f"the script {os.path.basename(path)}"
+    if own_process:
+        import pickle
+        import subprocess
+        import tempfile
+
+        with tempfile.NamedTemporaryFile(suffix=".pickle") as stream:
+            pickle.dump(snakemake, stream)
+            stream.flush()
+            status = subprocess.run([sys.executable, "-m", __name__, path, stream.name],
+                                    env={**os.environ, **SINGLE_THREADED}).returncode
+    elif processes <= 0:
+        status = run_script(path, snakemake)
+    else:
+        status = _in_worker(processes, what, log, run_script, path, snakemake)
+    _check(status, what, log)
+
+
+if __name__ == "__main__":
+    sys.exit(_script_main(sys.argv[1:]))

@@ -4,9 +4,8 @@
 
 rule analyse_study:
     priority: priority_of("results")
-    conda:
-        ENV
     input:
+        script=script_file("analyse_study.py"),
         dataset=paths.dataset_file("{study}", "{omega}"),
         code=ANALYSIS_SOURCES,
     output:
@@ -16,15 +15,14 @@ rule analyse_study:
     wildcard_constraints:
         study=paths.STUDY_NAME,
         omega="[^/]+",
-    script:
-        "../scripts/analyse_study.py"
+    run:
+        run_script(input, output, params, log, wildcards)
 
 
 rule table:
     priority: PRIORITY["paper_results"]
-    conda:
-        ENV
     input:
+        script=script_file("make_table.py"),
         analysed=lambda w: study_analysed(TABLE_STUDIES[int(w.n)]),
         code=ANALYSIS_SOURCES,
     output:
@@ -35,5 +33,5 @@ rule table:
         "logs/tables/table{n}.log",
     wildcard_constraints:
         n="[2-5]",
-    script:
-        "../scripts/make_table.py"
+    run:
+        run_script(input, output, params, log, wildcards)

@@ -113,12 +113,34 @@ def run_command(module, argv, log, kernel=None):
     from cvbvs.pipeline import workers
 
     env = {aot.ENV_VAR: os.path.abspath(os.path.dirname(kernel))} if kernel else {}
-    # a job Snakemake spawned as a process of its own runs the command there: a pool would
-    # start for this one job
-    processes = 0 if workflow.subprocess_exec else workflow.cores
     flat = [str(x) for a in argv for x in (a if isinstance(a, list) else [a])]  # input lists
-    workers.run(module, flat, log, env, processes=processes,
-                own_process=config["workers"] == "process")
+    workers.run(module, flat, log, env, **where_jobs_run())
+
+
+def where_jobs_run():
+    """The pool's size (the cores; none in a job Snakemake spawned as a process of its own,
+    where a pool would start for one job) and whether each job gets a process instead."""
+    return {"processes": 0 if workflow.subprocess_exec else workflow.cores,
+            "own_process": config["workers"] == "process"}
+
+
+def script_file(name):
+    """A rule's script: also an input of the rule, so that an edit of it reruns its jobs
+    (what Snakemake's `script:` directive does)."""
+    return str(WORKFLOW_DIR / "workflow" / "scripts" / name)
+
+
+def run_script(input, output, params, log, wildcards):
+    """The rule's script (``input.script``), given the object Snakemake's `script:` would
+    inject, run where run_command runs commands."""
+    from types import SimpleNamespace
+
+    from cvbvs.pipeline import workers
+
+    injected = SimpleNamespace(input=input, output=output, params=params, log=log,
+                               wildcards=wildcards)
+    workers.run_workflow_script(input.script, injected,
+                                log[0] if log else None, **where_jobs_run())
 
 
 onstart:

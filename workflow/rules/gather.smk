@@ -3,9 +3,8 @@
 
 rule gather_study:
     priority: priority_of("results")
-    conda:
-        ENV
     input:
+        script=script_file("gather_study.py"),
         sims=study_sims,
         layout=LAYOUT_SOURCES,
     output:
@@ -19,5 +18,5 @@ rule gather_study:
     wildcard_constraints:
         study=paths.STUDY_NAME,
         omega="[^/]+",
-    script:
-        "../scripts/gather_study.py"
+    run:
+        run_script(input, output, params, log, wildcards)

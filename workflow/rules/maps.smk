@@ -36,9 +36,8 @@ def map_cells_files(wildcards):
 
 rule regime_map:
     """A study with ``map: true``: its cells (one or more batches per omega) as one 2-D map."""
-    conda:
-        ENV
     input:
+        script=script_file("regime_map.py"),
         cells=map_cells_files,
         code=MAP_SOURCES,
     output:
@@ -47,5 +46,5 @@ rule regime_map:
         "logs/maps/{study}.log",
     wildcard_constraints:
         study=paths.STUDY_NAME,
-    script:
-        "../scripts/regime_map.py"
+    run:
+        run_script(input, output, params, log, wildcards)
