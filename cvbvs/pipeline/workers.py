@@ -52,7 +52,6 @@ class TaskFailed(RuntimeError):
 
 
 def _initialise() -> None:
-    os.environ.update(SINGLE_THREADED)
     import matplotlib
 
     matplotlib.use("Agg")  # before any pyplot import, as `python -m cvbvs.plots` does
@@ -107,6 +106,10 @@ def _get_pool(processes: int) -> ProcessPoolExecutor:
         if _pool is None or _pool_size != processes:
             if _pool is not None:
                 _pool.shutdown(wait=False, cancel_futures=True)
+            # A spawned worker imports numpy before any task runs (while unpickling Snakemake's
+            # main module), so the thread counts go in the environment it inherits; this
+            # process's own libraries are loaded already, and Snakemake sets them per job.
+            os.environ.update(SINGLE_THREADED)
             # spawn, not fork: the main process runs threads, and a forked lock may be held
             _pool = ProcessPoolExecutor(max_workers=processes, initializer=_initialise,
                                         mp_context=multiprocessing.get_context("spawn"),
