@@ -12,6 +12,7 @@ from scipy.linalg import expm
 
 from cvbvs.continuation import ContinuationSettings
 from cvbvs.continuation.arclength import switch_at_doubling, trace_branch
+from cvbvs.continuation.seeds import seeds_from_labels, trace_seeds
 from periodic_maps import Duffing, Family, VanDerPol
 
 SETTINGS = ContinuationSettings(dense_per_period=32, ds_max=0.05)
@@ -202,13 +203,20 @@ def cascade():
 
 
 @pytest.fixture(scope="module")
-def cascade_sweep():
-    """Brute force up the grid from (1, 0), the state carried over: the period at each value."""
-    z, periods = np.array([1.0, 0.0]), []
+def cascade_settled():
+    """Brute force up the grid from (1, 0), the state carried over: the period at each value
+    and the settled state there."""
+    z, periods, states = np.array([1.0, 0.0]), [], []
     for gamma in CASCADE_GRID:
         z, _, k = settle(CASCADE.with_(gamma=float(gamma), rtol=1e-11, atol=1e-12), z, 4000)
         periods.append(k)
-    return np.array(periods)
+        states.append(z)
+    return np.array(periods), np.array(states)
+
+
+@pytest.fixture(scope="module")
+def cascade_sweep(cascade_settled):
+    return cascade_settled[0]
 
 
 def test_period_doublings_lie_between_the_brute_force_period_changes(cascade, cascade_sweep):
@@ -234,6 +242,37 @@ def test_period_two_branch_is_a_brute_force_attractor(cascade):
     scale = np.ptp(d(p2.states[i], 2, dense_per_period=32).dense, axis=0)
     ends = poincare[-2:, :2]
     assert min(np.abs(ends - p2.states[i]).max(axis=1) / scale.max()) <= 1e-8
+
+
+def test_seeded_from_the_brute_force_period_two_states_the_points_bracket_both_changes(
+        cascade_settled):
+    """The researcher's route (cvbvs.continuation.seeds): no start from rest, only the
+    brute-force attractors.  Seeded from its period-2 run alone, traced both ways until it
+    loses stability and switched at its points, the located points lie between the grid
+    values of the brute-force changes P1 -> P2 (where the period-2 branch, as a fixed point
+    of the twice-iterated map, meets the period-1 one: a branch point) and P2 -> P4 (a
+    period doubling)."""
+    periods, states = cascade_settled
+    labels = [f"period-{k}" if k else "undecided" for k in periods]
+    seeds = [s for s in seeds_from_labels(CASCADE_GRID, labels, states) if s.periods == 2]
+    assert len(seeds) == 1 and seeds[0].run[0] < seeds[0].value < seeds[0].run[1]
+    settings = ContinuationSettings(dense_per_period=32, ds_max=0.05, max_unstable=2)
+    pairs, failures = trace_seeds(Family(CASCADE, "gamma"), "gamma", seeds, 0.20, 0.30,
+                                  settings=settings)
+    assert failures == []
+    located = [(p.kind, p.parameter) for b, _ in pairs for p in b.points]
+    for k in (1, 2):
+        i = np.flatnonzero(periods == k)[-1]  # the last grid value of period k
+        assert periods[i + 1] == 2 * k
+        inside = [kind for kind, g in located if CASCADE_GRID[i] < g < CASCADE_GRID[i + 1]]
+        assert inside, (k, located)
+    # the seed's two halves end where they lose stability, not at the grid's ends
+    halves = [b for b, origin in pairs if origin is None]
+    assert [b.seed["periods"] for b in halves] == [2, 2]
+    assert {b.stop_reason for b in halves} <= {"unstable", "bound"}
+    assert any(b.stop_reason == "unstable" for b in halves)
+    # switched at the period doubling onto the period-4 branch
+    assert any(b.periods == 4 and origin is not None for b, origin in pairs)
 
 
 # --- the forced van der Pol oscillator: a Neimark-Sacker point ----------------------------

@@ -8,11 +8,14 @@ bifurcation points and frequency-response curves (issue 14).
 * :mod:`.bifurcations` -- test functions on the multipliers, detection and location;
 * :mod:`.amplitude` -- the amplitude measures along an orbit;
 * :mod:`.orbits` -- the CVBVS entry points: :func:`continue_orbits`, :func:`switch_branch`,
-  :func:`frequency_response`.
+  :func:`frequency_response`, and the seeded ones :func:`seeded_orbits` (:mod:`.seeds`: from the attractors of a brute-force diagram).
 """
 
 from .branch import KINDS, STOP_REASONS, BifurcationPoint, Branch, ContinuationSettings
-from .orbits import continue_orbits, frequency_response, switch_branch
+from .arclength import ContinuationError
+from .orbits import continue_orbits, frequency_response, seeded_orbits, switch_branch
+from .seeds import Seed, seeds_from_labels
 
 __all__ = ["KINDS", "STOP_REASONS", "BifurcationPoint", "Branch", "ContinuationSettings",
-           "continue_orbits", "frequency_response", "switch_branch"]
+           "ContinuationError", "Seed", "continue_orbits", "frequency_response",
+           "seeded_orbits", "seeds_from_labels", "switch_branch"]

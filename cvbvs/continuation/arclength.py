@@ -285,6 +285,7 @@ class Tracer:
         points, located = [first], []
         arclength = [start_arclength]
         ds = s.ds
+        unstable = 0  # consecutive unstable points (settings.max_unstable)
         cos_turn = math.cos(math.radians(s.max_turn_deg))
         reason = "max_points"
         while len(points) < s.max_points:
@@ -323,6 +324,10 @@ class Tracer:
             points.append(b)
             if at_bound:
                 reason = "bound"
+                break
+            unstable = unstable + 1 if not bif.stable(b.mu) else 0
+            if s.max_unstable and unstable >= s.max_unstable:
+                reason = "unstable"
                 break
             if b.iterations < s.grow_below:
                 ds = min(ds * GROW, s.ds_max)
@@ -460,19 +465,61 @@ def switch_at_doubling(family: MapFamily, name: str, point: BifurcationPoint,
     """
     if point.kind != "period-doubling":
         raise ValueError(f"switch_branch: a {point.kind} point is not a period doubling")
-    start, stop = float(branch.stats["start"]), float(branch.stats["stop"])
-    tracer = Tracer(family, 2 * branch.periods, start, stop, settings,
-                    state_scale=branch.stats.get("state_scale"))
+    tracer = _tracer_like(family, branch, 2 * branch.periods, settings)
     v = np.append(np.real(point.eigenvector) / tracer.scale, 0.0)
-    v /= np.linalg.norm(v)
+    return _switch(tracer, name, point, v, "period doubling")
+
+
+def switch_at_branch_point(family: MapFamily, name: str, point: BifurcationPoint,
+                           branch: Branch, *, settings: ContinuationSettings) -> Branch:
+    """The other period-k branch through the branch point ``point`` of ``branch``.
+
+    There the null space of [G_z, G_lam] is two-dimensional: it holds the tangent of
+    ``branch`` and that of the crossing branch.  The new branch starts along the null vector
+    orthogonal to the old tangent (estimated by the chord of the two branch points around
+    ``point``), as at a period doubling.
+    """
+    if point.kind != "branch-point":
+        raise ValueError(f"switch_branch: a {point.kind} point is not a branch point")
+    tracer = _tracer_like(family, branch, branch.periods, settings)
+    x_star = tracer.x_of(point.state, point.parameter)
+    try:
+        _, M, _, z, p = tracer.evaluate(x_star)
+        J = np.c_[M - np.eye(tracer.dim), tracer.g_lam(z, p)]
+    except Failure as err:
+        raise ContinuationError(f"switch_branch: the branch point at {name} = "
+                                f"{point.parameter} could not be evaluated ({err.reason})") \
+            from None
+    null = np.linalg.svd(J)[2][-2:]  # the two smallest right singular vectors
+    i = min(point.index + 1, len(branch) - 1)
+    chord = tracer.x_of(branch.states[i], branch.values[i]) - tracer.x_of(
+        branch.states[point.index], branch.values[point.index])
+    t = null.T @ (null @ chord)  # the old tangent, within the null space
+    v = null[0] - (null[0] @ t) / (t @ t) * t if t @ t > 0 else null[0]
+    if np.linalg.norm(v) < 1e-3:  # null[0] was the old tangent itself
+        v = null[1] - (null[1] @ t) / (t @ t) * t
+    return _switch(tracer, name, point, v, "branch point")
+
+
+def _tracer_like(family, branch: Branch, periods: int, settings) -> Tracer:
+    """A tracer over the parameter range and state scale of ``branch``."""
+    start, stop = float(branch.stats["start"]), float(branch.stats["stop"])
+    return Tracer(family, periods, start, stop, settings,
+                  state_scale=branch.stats.get("state_scale"))
+
+
+def _switch(tracer: Tracer, name: str, point: BifurcationPoint, v: np.ndarray,
+            what: str) -> Branch:
+    """The branch of ``tracer``'s period started switch_offset off ``point`` along v."""
+    settings = tracer.settings
+    v = v / np.linalg.norm(v)
     x_star = tracer.x_of(point.state, point.parameter)
     try:
         first = tracer.correct(x_star + settings.switch_offset * v, v,
                                radius=STRAY * settings.switch_offset)
     except Failure as err:
-        raise ContinuationError(f"switch_branch: no period-{tracer.k} orbit off the period "
-                                f"doubling at {name} = {point.parameter} ({err.reason})") \
-            from None
+        raise ContinuationError(f"switch_branch: no period-{tracer.k} orbit off the {what} "
+                                f"at {name} = {point.parameter} ({err.reason})") from None
     first.tangent = tracer.tangent(first, v)
     out = tracer.branch(name, *tracer.trace(first))
     out.origin = point

@@ -22,7 +22,9 @@ KINDS = ("fold", "branch-point", "period-doubling", "neimark-sacker")
 #: Why a branch ended: a parameter bound reached (exactly, by a last corrector at the bound),
 #: the number of points, the step fallen below ds_min (the corrector failed or the tangent
 #: turned too sharply even then), or the motion left the bound of the period map.
-STOP_REASONS = ("bound", "max_points", "ds_min", "unbounded")
+#: "unstable": settings.max_unstable consecutive unstable orbits (a branch followed only while
+#: it is an attractor, as from a brute-force seed).
+STOP_REASONS = ("bound", "max_points", "ds_min", "unbounded", "unstable")
 
 
 @dataclass(frozen=True)
@@ -70,6 +72,9 @@ class ContinuationSettings:
     #: switch onto the period-2k branch at every period doubling found (frequency_response),
     #: up to this many doublings deep
     switch_depth: int = 1
+    #: stop a branch after this many consecutive unstable orbits (stop_reason "unstable"),
+    #: past the point where it lost stability; 0: never (the whole branch is traced)
+    max_unstable: int = 0
 
     def __post_init__(self):
         from ..model.profile import ProfileError
@@ -89,7 +94,7 @@ class ContinuationSettings:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 bad(name, "must be an integer >= 1")
-        for name in ("transient_periods", "switch_depth"):
+        for name in ("transient_periods", "switch_depth", "max_unstable"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 0:
                 bad(name, "must be an integer >= 0")
@@ -154,6 +159,8 @@ class Branch:
     settings: ContinuationSettings | None = None
     overrides: dict = field(default_factory=dict)  #: the other parameters, fixed
     stats: dict = field(default_factory=dict)  #: map evaluations, periods integrated, seconds
+    #: the brute-force seed it was traced from (cvbvs.continuation.seeds.Seed.to_dict)
+    seed: dict | None = None
 
     def __len__(self) -> int:
         return int(self.values.size)

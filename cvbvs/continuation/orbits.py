@@ -21,7 +21,8 @@ from ..solve.integrate import Stepper
 from ..solve.shooting import PeriodMap, shoot
 from ..solve.stability import steps_problem
 from . import amplitude as amp
-from .arclength import switch_at_doubling, trace_branch
+from .arclength import ContinuationError, switch_at_branch_point, switch_at_doubling, trace_branch
+from .seeds import trace_seeds
 from .branch import BifurcationPoint, Branch, ContinuationSettings
 
 DEFAULT_SETTINGS = ContinuationSettings()
@@ -141,10 +142,11 @@ def switch_branch(profile, overrides: dict[str, Any], parameter: str,
                   point: BifurcationPoint, branch: Branch, *,
                   settings: ContinuationSettings = DEFAULT_SETTINGS) -> Branch:
     """The period-2k branch born at the period doubling ``point`` of ``branch`` (a period-k
-    branch): started off the point along the critical eigenvector, traced within the
-    parameter bounds of ``branch``."""
+    branch), started off the point along the critical eigenvector; or, at a branch point, the
+    other period-k branch through it.  Traced within the parameter bounds of ``branch``."""
     family = OrbitFamily(profile, overrides, parameter, settings)
-    out = switch_at_doubling(family, parameter, point, branch, settings=settings)
+    switch = switch_at_branch_point if point.kind == "branch-point" else switch_at_doubling
+    out = switch(family, parameter, point, branch, settings=settings)
     out.overrides = dict(overrides)
     return out
 
@@ -169,3 +171,18 @@ def frequency_response(profile, overrides: dict[str, Any], omega_start: float,
                 branches.append(child)
                 todo.append((child, depth + 1))
     return branches
+
+
+def seeded_orbits(profile, overrides: dict[str, Any], parameter: str, seeds: list, start: float,
+                  stop: float, *, settings: ContinuationSettings = DEFAULT_SETTINGS,
+                  progress=None):
+    """The branches through brute-force seeds (:func:`cvbvs.continuation.seeds.trace_seeds`):
+    ([(branch, origin)], failures)."""
+    family = OrbitFamily(profile, overrides, parameter, settings)
+    for value in (start, stop):
+        family.system_at(value)
+    pairs, failures = trace_seeds(family, parameter, seeds, start, stop, settings=settings,
+                                  progress=progress)
+    for b, _ in pairs:
+        b.overrides = dict(overrides)
+    return pairs, failures
