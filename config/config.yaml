@@ -465,16 +465,19 @@ continuation:
     fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, x0: 0.5, omega: 1.95}
     sweep: dx
   orbits-diag-kbN:
+    # from rest at 2.945e10 the period-1 orbit loses stability near 1.009e11 and never meets
+    # the attractors of the brute-force diagram: the branches start from those (seeds)
     description: >-
-      The diagnostic kbN sweep at omega = 1.95: its located points against the label changes
-      of the brute-force diagram (diag-kbN), in the book
+      The diagnostic kbN sweep at omega = 1.95, seeded from the attractors of the brute-force
+      diagram (diag-kbN): its located points against that diagram's label changes, in the book
     profile: diagnostic
     parameter: kbN
     start: 2.945e+10
     stop: 2.0615e+12
     fixed: {fp: 3.1e-2, b: 0.25, x0: 0.5, omega: 1.95}
     sweep: diag-kbN
-    settings: {transient_periods: 1500}
+    seeds: sweep
+    settings: {max_unstable: 3}
   orbits-diag-fp:
     profile: diagnostic
     parameter: fp

@@ -312,7 +312,7 @@ def full_book(tmp_path_factory) -> Path:
                     for name, s in studies.items()
                     if not (s["map"] or s["continuation"] or is_example(name))
                     for w in s["omegas"]], results / "claims.json", orbits)
-    src = assemble(results, ROOT / "book", results / "book" / "src")
+    src = assemble(results, ROOT / "book", results / "book" / "src", orbits_folders=orbits)
     build_book(src, results / "book")
     return results
 

@@ -90,6 +90,11 @@ def _set(path, value):
     (("continuation", "kb", "stop"), math.inf, "continuation.kb.stop: expected a finite"),
     (("continuation", "kb", "settings"), {"steps_per_period": 16, "dense_per_period": 16, "method": "rk4"},
      "continuation.kb.settings.steps_per_period: at omega=1.95"),
+    (("continuation", "kb", "seeds"), "attractors", "continuation.kb.seeds: must be one"),
+    (("continuation", "fr", "seeds"), "sweep", "continuation.fr.seeds: study 'wsweep' is an "
+                                                "up/down pair"),
+    (("continuation", "kb", "settings"), {"max_unstable": -1},
+     "continuation.kb.settings.max_unstable: expected"),
     (("studies", "wsweep", "omegas"), [1.95], "studies.wsweep.omegas: an omega sweep has none"),
     (("studies", "kbN", "omegas"), KeyError, "studies.kbN.omegas: missing"),
 ])
@@ -99,6 +104,22 @@ def test_a_bad_entry_is_one_line_naming_its_field(path, value, message):
     text = str(err.value)
     assert text.startswith(message), text
     assert "\n" not in text
+
+
+def test_seeds_name_the_sweep_s_analysed_dataset_and_need_a_plain_sweep():
+    def seeded(**more):
+        return lambda c: c["continuation"]["kb"].update(seeds="sweep", **more)
+
+    config, studies = checked(seeded())
+    kb = {c.name: c for c in load_continuations(config, studies)}["kb"]
+    assert kb.job.seeds == "results/analysed/kbN/omega1.95.nc"
+    assert OrbitJob.from_json(kb.job.to_json()) == kb.job
+    for change, message in ((seeded(periods=2), "continuation.kb.periods: seeds take"),
+                            (lambda c: (seeded()(c), c["continuation"]["kb"].pop("sweep")),
+                             "continuation.kb.seeds: 'sweep' seeds from the study")):
+        with pytest.raises(ConfigError) as err:
+            checked(change)  # the schema's gate checks the continuations too
+        assert str(err.value).startswith(message) and "\n" not in str(err.value)
 
 
 def test_only_selects_continuations_by_name():
@@ -199,19 +220,97 @@ def test_the_figure_draws_from_the_files(written, tmp_path):
     assert "amplitude of $y_2$" in top.get_ylabel()
 
 
-def test_label_changes_are_bracketed_by_the_points_between_their_values():
+def test_label_changes_are_bracketed_or_given_the_reason_why_not():
     import xarray as xr
 
-    from cvbvs.report.orbits import bracket_rows, label_changes
+    from cvbvs.report.orbits import (bracket_counts, bracket_rows, classify_changes,
+                                     label_changes)
 
-    ds = xr.Dataset({"motion_label": ("kbN", ["period-1", "period-1", "period-2", "period-2",
-                                                "chaotic"])},
-                    coords={"kbN": ("kbN", [1.0, 2.0, 3.0, 4.0, 5.0])})
+    labels = ["period-1", "period-1", "period-2", "period-2", "chaotic", "quasi-periodic",
+              "period-3", "period-1"]
+    ds = xr.Dataset({"motion_label": ("kbN", labels)},
+                    coords={"kbN": ("kbN", np.arange(1.0, 9.0))})
     changes = label_changes(ds, "kbN")
     assert [(c["lower"], c["upper"], c["from"], c["to"]) for c in changes] == [
-        (2.0, 3.0, "period-1", "period-2"), (4.0, 5.0, "period-2", "chaotic")]
-    located = [{"kind": "period-doubling", "value": 2.5}, {"kind": "fold", "value": 6.0}]
-    rows = bracket_rows(changes, located, 1.0)
-    assert [r[-1] for r in rows] == ["bracketed", "not bracketed"]
-    assert "period-doubling at 2.5" in rows[0][2]
-    assert "fold at 6, 1 grid steps outside" in rows[1][2]  # 6 is one step (1.0) past 5
+        (2.0, 3.0, "period-1", "period-2"), (4.0, 5.0, "period-2", "chaotic"),
+        (5.0, 6.0, "chaotic", "quasi-periodic"), (6.0, 7.0, "quasi-periodic", "period-3"),
+        (7.0, 8.0, "period-3", "period-1")]
+
+    def branch(periods, values, stable):
+        return xr.Dataset({"kbN": ("step", values), "stable": ("step", np.int8(stable))},
+                          attrs={"periods": periods})
+
+    # a period-1 orbit stable from 6.5 to 8 (so at 7, where period-3 is seen: coexisting);
+    # the period-2 branch loses stability at 3.8, before the change at [4, 5]
+    branches = [branch(1, [1.0, 2.5], [1, 0]), branch(2, [2.5, 3.5, 3.9], [1, 1, 0]),
+                branch(1, [6.5, 7.5, 8.0], [1, 1, 1])]
+    located = [{"kind": "period-doubling", "value": 2.5, "periods": 1},
+               {"kind": "period-doubling", "value": 3.8, "periods": 2}]
+    # the several starts at 6 found the period-3 orbit seen at 7 too
+    starts = {6.0: ["quasi-periodic", "period-3"], 7.0: ["period-3"]}
+    classified = classify_changes(changes, branches, located, "kbN", starts)
+    assert [r["verdict"] for r in classified] == [
+        "bracketed", "to non-periodic", "non-periodic", "multistable starts", "coexisting"]
+    assert classified[4]["across"] == [2]
+    assert bracket_counts(classified) == {"changes": 5, "bracketed": 1,
+                                          "bracketed by the changing periods": 1,
+                                          "non-periodic": 1,
+                                          "coexisting": 1, "to non-periodic": 1,
+                                          "multistable starts": 1, "periodic": 0}
+    rows = bracket_rows(classified, 1.0)
+    assert "period-doubling (period 1) at 2.5" in rows[0][3]
+    # 3.8 is 0.2 grid steps below the bracket [4, 5]
+    assert "period-doubling (period 2) at 3.8, 0.2 grid steps outside" in rows[1][3]
+    assert rows[3][2] == r"quasi-periodic, period-3 \| period-3"
+    assert rows[4][4].endswith("(branch 2)")
+
+
+def test_a_start_without_an_orbit_is_a_recorded_result(tmp_path):
+    """Newton cannot meet newton_tol = 1e-300 in one iteration: the job writes a points
+    table with no point, its status and reason, and no branch file; the chapter and the
+    figure say so."""
+    import json
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from cf_check import cf_problems
+    from cvbvs.cli import main
+    from cvbvs.plots.registry import make_figure
+    from cvbvs.report.orbits import orbits_md
+
+    config = copy.deepcopy(CONFIG)
+    config["continuation"] = {"stuck": {
+        **CONFIG["continuation"]["kb"],
+        "settings": {"transient_periods": 0, "max_newton": 1, "newton_tol": 1e-300,
+                     "steps_per_period": 128, "dense_per_period": 16}}}
+    (c,) = load_continuations(config, check_config(config))
+    folder = tmp_path / "orbits" / "stuck"
+    assert main(["continue", "--name", c.name, "--job", c.job.to_json(), "-o", str(folder),
+                 "-q"]) == 0
+    assert sorted(p.name for p in folder.iterdir()) == ["points.nc"]
+    assert cf_problems(folder / "points.nc") == []
+    branches, points = read_orbits(folder)
+    assert branches == [] and points.sizes["point"] == 0
+    assert points.attrs["status"] == "no-orbit"
+    assert "no period-1 orbit converged at kbN = 29450000000.0" in points.attrs["stop_reason"]
+    assert json.loads(points.attrs["job"]) == json.loads(c.job.to_json())
+    text = orbits_md(tmp_path, {}, {}, {}, [folder])
+    assert "No orbit found at the start: continuation: no period-1 orbit converged" in text
+    fig = make_figure("orbits", str(folder), out_stem=tmp_path / "fig")
+    assert any("no orbit found at the start" in t.get_text() for t in fig.axes[0].texts)
+
+
+def test_the_chapter_reads_only_the_continuations_it_is_handed(written, tmp_path):
+    """A stale folder of a removed entry beside the configured one stays out."""
+    import shutil
+
+    from cvbvs.report.orbits import orbits_md
+
+    _, files = written
+    folder = files[0].parent
+    stale = folder.parent / "removed-entry"
+    shutil.copytree(folder, stale)
+    text = orbits_md(tmp_path, {}, {}, {}, [folder])
+    assert "## `fr`" in text and "removed-entry" not in text
+    assert "No continuation of periodic orbits" in orbits_md(tmp_path, {}, {}, {}, [])

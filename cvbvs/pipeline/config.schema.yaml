@@ -200,6 +200,13 @@ $defs:
         description: >-
           a study of the same parameter (its -up and -down sweeps with `continuation: both`)
           whose brute-force diagram the figure overlays
+      seeds:
+        type: string
+        enum: [sweep]
+        description: >-
+          sweep - start the branches from the attractors of the brute-force study `sweep`
+          (one seed per run of equal period-k labels, cvbvs.continuation.seeds) instead of
+          from rest at `start`
       settings:
         description: fields of cvbvs.continuation.ContinuationSettings
         type: object
@@ -233,4 +240,8 @@ $defs:
             type: integer
             minimum: 0
             maximum: 4
-            description: period doublings to follow onto the period-2k branch (0 - none)
+            description: period doublings (and, for seeded branches, branch points) to follow onto the branch born there (0 - none)
+          max_unstable:
+            type: integer
+            minimum: 0
+            description: stop a branch after this many consecutive unstable orbits (0 - never)

@@ -14,10 +14,19 @@ An entry::
         periods: 1                # orbits of period k
         sweep: fr-literal-sweep   # a study whose brute-force diagram the figure overlays
         settings: {max_points: 400, switch_depth: 1}   # cvbvs.continuation.ContinuationSettings
+        seeds: sweep              # optional: start from the attractors of the `sweep` study
+
+With ``seeds: sweep`` the branches start not from rest at ``start`` but from the brute-force
+diagram of ``sweep`` (its analysed dataset, an input of the job): one seed per maximal run of
+equal period-k labels, traced both ways within [start, stop] until it loses stability
+(settings.max_unstable), switched at its period doublings and branch points
+(:mod:`cvbvs.continuation.seeds`).
 
 Its output is a folder (:func:`cvbvs.pipeline.paths.orbits_dir`): ``branch00.nc`` ... (one
 per branch: the first from ``start``, or every branch :func:`frequency_response` finds, then
 the switched ones) and ``points.nc`` (every located bifurcation point, along ``point``).
+A start with no orbit (Newton fails there) is a result, not an error: no branch file, a
+``points.nc`` with no point, its ``status`` "no-orbit" and ``stop_reason`` the reason.
 The job's JSON (:meth:`OrbitJob.to_json`) is the rule's parameter: a change of one entry
 reruns only it.
 """
@@ -58,37 +67,98 @@ class OrbitJob:
     def from_json(cls, text: str) -> "OrbitJob":
         return cls(**json.loads(text))
 
-    def run(self) -> list:
-        """[(branch, origin)]: the continued branch(es), then those switched onto at period
-        doublings (settings.switch_depth deep); a switched branch's origin is (the index of
-        the branch, the index of its point) it started from, None for the others.
+    #: the analysed dataset of the brute-force study whose attractors the branches start
+    #: from (config ``seeds: sweep``, cvbvs.continuation.seeds); None: from rest at start
+    seeds: str | None = None
+
+    def run(self, progress=None) -> "OrbitRun":
+        """The continued branch(es), then those switched onto at period doublings
+        (settings.switch_depth deep); a switched branch's origin is (the index of the
+        branch, the index of its point) it started from, None for the others.
         :func:`frequency_response` switches itself; its branches are matched to their origin
-        by :attr:`Branch.origin`."""
+        by :attr:`Branch.origin`.  With ``seeds``, the branches of every seed that
+        dataset gives (:func:`seeds_of`).  No orbit
+        at the start (a :class:`ContinuationError`) is a result too: no branch, and why.
+        ``progress``: called after each seed (:func:`cvbvs.continuation.seeds.trace_seeds`)."""
         from .. import continuation as core
+        from ..continuation.seeds import switch_all
         from .jobs import _profile
 
         profile = _profile(self.profile, self.options)
         settings = core_settings(self.settings)
-        if self.parameter == "omega" and self.periods == 1:
-            branches = list(core.frequency_response(profile, self.fixed, self.start, self.stop,
-                                                    settings=settings))
-            return [(b, _origin_of(b, branches)) for b in branches]
-        branches = [core.continue_orbits(profile, self.fixed, self.parameter, self.start,
-                                         self.stop, periods=self.periods, settings=settings)]
-        origins = [None]
-        frontier = [0]
-        for _depth in range(settings.switch_depth):
-            new = []
-            for b in frontier:
-                for j, point in enumerate(branches[b].points):
-                    if point.kind != "period-doubling":
-                        continue
-                    branches.append(core.switch_branch(profile, self.fixed, self.parameter,
-                                                       point, branches[b], settings=settings))
-                    origins.append((b, j))
-                    new.append(len(branches) - 1)
-            frontier = new
-        return list(zip(branches, origins))
+        if self.seeds is not None:
+            seeds = seeds_of(self.seeds, self.parameter, self.start, self.stop)
+            pairs, failures = core.seeded_orbits(profile, self.fixed, self.parameter, seeds,
+                                                 self.start, self.stop, settings=settings,
+                                                 progress=progress or _log_seed)
+            reason = "" if pairs else ("; ".join(r for _, r in failures)
+                                       or "the sweep has no period-k label to seed from")
+            return OrbitRun(pairs, [{"at": w, "reason": r} for w, r in failures], reason)
+        try:
+            if self.parameter == "omega" and self.periods == 1:
+                branches = list(core.frequency_response(profile, self.fixed, self.start,
+                                                        self.stop, settings=settings))
+                return OrbitRun([(b, _origin_of(b, branches)) for b in branches])
+            main = core.continue_orbits(profile, self.fixed, self.parameter, self.start,
+                                        self.stop, periods=self.periods, settings=settings)
+        except core.ContinuationError as err:
+            return OrbitRun([], [], str(err))
+        family = core.orbits.OrbitFamily(profile, self.fixed, self.parameter, settings)
+        pairs, failed = switch_all(family, self.parameter, [(main, None)], settings=settings,
+                                   kinds=("period-doubling",))
+        return OrbitRun(pairs, [{"at": list(o), "reason": r} for o, r in failed])
+
+
+def _log_seed(seed, pairs) -> None:
+    """A line on stderr per traced seed (the job's log)."""
+    import sys
+
+    print(f"seed at {seed.value:.6g} (period {seed.periods}): " + (", ".join(
+        f"period-{b.periods} {b.values.min():.6g} .. {b.values.max():.6g} ({b.stop_reason}, "
+        f"{len(b.points)} points, {b.stats.get('seconds', 0):.1f} s)" for b, _ in pairs)
+        or "no branch"), file=sys.stderr, flush=True)
+
+
+@dataclass
+class OrbitRun:
+    """What a job found: [(branch, origin)], the seeds and switches that failed
+    ([{"at", "reason"}]), and, when there is no branch, why (``no_orbit``)."""
+
+    branches: list
+    failures: list = field(default_factory=list)
+    no_orbit: str = ""
+
+    @property
+    def status(self) -> str:
+        return "ok" if self.branches else "no-orbit"
+
+    def __iter__(self):  # (branch, origin) pairs, as `cvbvs continue` reports them
+        return iter(self.branches)
+
+
+def seeds_of(path: str | Path, parameter: str, start: float, stop: float) -> list:
+    """The seeds (:func:`cvbvs.continuation.seeds_from_labels`) of a brute-force study's
+    analysed dataset within [start, stop]: its motion labels and the last Poincare sample of
+    each value (the settled state)."""
+    from ..analysis.study import open_analysed
+    from ..continuation import seeds_from_labels
+
+    ds = open_analysed(path, ("motion_label", "poincare_displacement", "poincare_velocity"))
+    x = np.asarray(ds[parameter].values, float)
+    lo, hi = min(start, stop), max(start, stop)
+    keep = np.flatnonzero((x >= lo) & (x <= hi))
+    keep = keep[np.argsort(x[keep])]
+    labels = [str(v) for v in np.atleast_1d(ds["motion_label"].values)]
+    q = ds["poincare_displacement"].transpose(parameter, "period", "dof").values
+    v = ds["poincare_velocity"].transpose(parameter, "period", "dof").values
+    states = []
+    for i in keep:  # the last finite sample (a value's record may be padded with NaN)
+        ok = np.flatnonzero(np.all(np.isfinite(q[i]), axis=1))
+        states.append(np.concatenate([q[i, ok[-1]], v[i, ok[-1]]]) if ok.size else
+                      np.full(2 * q.shape[2], np.nan))
+    # a value without a settled state seeds nothing and ends its run
+    labels = [labels[i] if np.all(np.isfinite(z)) else "no state" for i, z in zip(keep, states)]
+    return seeds_from_labels(x[keep], labels, states)
 
 
 def _origin_of(branch, branches: list):
@@ -153,9 +223,15 @@ def load_continuations(config: Mapping[str, Any], studies: Mapping[str, Any]
         sweep = entry.get("sweep")
         if sweep is not None:
             _check_sweep(f"{here}.sweep", sweep, parameter, fixed.get("omega"), config, studies)
+        seeds = None
+        if entry.get("seeds") is not None:
+            _check_seeds(here, entry, parameter, config)
+            from .paths import analysed_file, format_number
+
+            seeds = analysed_file(sweep, format_number(fixed["omega"]))
         job = OrbitJob(profile=str(entry["profile"]), parameter=parameter, start=start,
                        stop=stop, fixed=fixed, options=dict(entry.get("options") or {}),
-                       periods=int(entry.get("periods", 1)), settings=settings)
+                       periods=int(entry.get("periods", 1)), settings=settings, seeds=seeds)
         out.append(Continuation(name, job, str(entry.get("description", "")), sweep))
     only = config.get("only")
     return out if only is None else [c for c in out if c.name in only]
@@ -191,6 +267,27 @@ def _check_sweep(here: str, sweep: str, parameter: str, omega, config, studies) 
                                             for w in s.omegas):
             raise ConfigError(f"{here}: study {sweep!r} has no omega {omega} (its omegas: "
                               f"{list(s.omegas)})")
+
+
+def _check_seeds(here: str, entry, parameter: str, config) -> None:
+    """``seeds: sweep`` needs one brute-force study to seed from: ``sweep``, of the same
+    profile, swept from fresh starts (not an up/down pair, not a map), not in omega."""
+    sweep = entry.get("sweep")
+    if sweep is None:
+        raise ConfigError(f"{here}.seeds: 'sweep' seeds from the study `sweep` names, and "
+                          f"there is none")
+    study = (config.get("studies") or {})[sweep]
+    if study.get("continuation") or study.get("map"):
+        raise ConfigError(f"{here}.seeds: study {sweep!r} is an up/down pair or a map; seeds "
+                          f"come from a plain sweep")
+    if parameter == "omega":
+        raise ConfigError(f"{here}.seeds: seeds along omega are not supported (each value "
+                          f"of an omega sweep is its own study row)")
+    if study.get("profile") != entry.get("profile"):
+        raise ConfigError(f"{here}.seeds: study {sweep!r} is of profile "
+                          f"{study.get('profile')!r}, not {entry.get('profile')!r}")
+    if entry.get("periods", 1) != 1:
+        raise ConfigError(f"{here}.periods: seeds take their period from the sweep's labels")
 
 
 def _sweeps(sweep: str, studies: Mapping[str, Any]) -> list:
@@ -314,21 +411,24 @@ def branch_dataset(c: Continuation, branch, origin=None) -> "xarray.Dataset":
                               f"{int(branch.periods)} orbits in {parameter}",
                      "periods": int(branch.periods), "stop_reason": str(branch.stop_reason),
                      "origin": json.dumps(origin), "n_points": len(branch.points),
+                     "seed": json.dumps(getattr(branch, "seed", None)),
                      "stats": json.dumps(getattr(branch, "stats", {}) or {}, default=float),
                      **_provenance(c)})
     return ds
 
 
-def points_dataset(c: Continuation, branches: list) -> "xarray.Dataset":
+def points_dataset(c: Continuation, run: OrbitRun) -> "xarray.Dataset":
     """Every located bifurcation point of every branch, along ``point`` (a point dimension of
-    length 0 when there is none)."""
+    length 0 when there is none, as when no orbit was found at the start); attributes
+    ``status`` ("ok", "no-orbit"), ``stop_reason`` (why there is no branch, or "") and
+    ``failures`` (the seeds and switches that failed, JSON)."""
     import xarray as xr
 
     from ..continuation import KINDS
 
+    branches = run.branches
     rows = [(b, p) for b, (branch, _origin) in enumerate(branches) for p in branch.points]
-    dim = np.asarray(branches[0][0].states).shape[1]
-    names = list(branches[0][0].amplitude_names)
+    dim, names = _layout(c, branches)
     n = len(rows)
     state = np.array([np.asarray(p.state, float) for _, p in rows]).reshape(n, dim)
     mult = _multiplier_columns(np.array([np.asarray(p.multipliers, complex) for _, p in rows])
@@ -358,20 +458,40 @@ def points_dataset(c: Continuation, branches: list) -> "xarray.Dataset":
     ds["kind"].attrs.update(flag_values=np.arange(len(KINDS), dtype=np.int8),
                             flag_meanings=" ".join(k.replace("-", "_") for k in KINDS))
     ds.attrs.update({"title": f"cvbvs continuation {c.name}: located bifurcation points",
-                     "n_branches": len(branches), **_provenance(c)})
+                     "n_branches": len(branches), "status": run.status,
+                     "stop_reason": run.no_orbit,
+                     "failures": json.dumps(run.failures, default=float), **_provenance(c)})
     return ds
 
 
-def write_orbits(c: Continuation, branches: list, folder: str | Path) -> list[Path]:
-    """The branch files and the points file of one continuation, into ``folder``."""
+def _layout(c: Continuation, branches: list) -> tuple[int, list[str]]:
+    """(state dimension, amplitude names) of the branches, or of the job's system when
+    there is none."""
+    if branches:
+        return (np.asarray(branches[0][0].states).shape[1],
+                list(branches[0][0].amplitude_names))
+    from ..model.dimensionless import coefficients
+    from ..model.system import assemble
+    from .jobs import _profile
+
+    settings = core_settings(c.job.settings)
+    values = {**c.job.fixed, c.job.parameter: c.job.start}
+    system = assemble(coefficients(_profile(c.job.profile, c.job.options), **values))
+    return 2 * (system.n_modes + 2), list(settings.amplitude_of)
+
+
+def write_orbits(c: Continuation, run: OrbitRun, folder: str | Path) -> list[Path]:
+    """The branch files and the points file of one continuation, into ``folder`` (only the
+    points file when no orbit was found)."""
     from .dataset import write_netcdf
 
+    run = run if isinstance(run, OrbitRun) else OrbitRun(list(run))  # [(branch, origin)]
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     step = f"cvbvs continue {c.name}"
     out = [write_netcdf(branch_dataset(c, b, origin), folder / BRANCH_FILE.format(i), step)
-           for i, (b, origin) in enumerate(branches)]
-    out.append(write_netcdf(points_dataset(c, branches), folder / POINTS_FILE, step))
+           for i, (b, origin) in enumerate(run.branches)]
+    out.append(write_netcdf(points_dataset(c, run), folder / POINTS_FILE, step))
     return out
 
 

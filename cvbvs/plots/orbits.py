@@ -26,8 +26,20 @@ POINT_STYLE = {
     "period-doubling": dict(marker="^", color="#2ca02c", label="period doubling"),
     "neimark-sacker": dict(marker="o", color="#ff7f0e", label="Neimark-Sacker"),
 }
-#: colour of a branch by the period of its orbits
+#: colour of a branch by the period of its orbits (other periods: OTHER_PERIODS in turn)
 PERIOD_COLOURS = {1: "#1a1a1a", 2: "#1f77b4", 4: "#17becf", 8: "#8c564b"}
+OTHER_PERIODS = ("#e377c2", "#bcbd22", "#9467bd", "#ff7f0e", "#2ca02c", "#d62728",
+                 "#7f7f7f", "#aec7e8")
+#: legend entries beyond which the legend stands below the axes, not over the curves
+LEGEND_INSIDE = 10
+
+
+def period_colour(k: int, periods: Sequence[int]) -> str:
+    """The colour of period k among the periods drawn (sorted)."""
+    if k in PERIOD_COLOURS:
+        return PERIOD_COLOURS[k]
+    others = [j for j in sorted(set(periods)) if j not in PERIOD_COLOURS]
+    return OTHER_PERIODS[others.index(k) % len(OTHER_PERIODS)]
 SWEEP_STYLE = {"up": dict(color="#1f77b4", marker="o", label="brute force, up"),
                "down": dict(color="#d62728", marker="x", label="brute force, down"),
                None: dict(color="#7f7f7f", marker=".", label="brute force")}
@@ -68,7 +80,7 @@ def orbits_figure(orbits, sweeps: Sequence = (), amplitude: str | None = None,
     from ..pipeline.orbits import point_kind
 
     branches, points = orbits
-    first = branches[0]
+    first = branches[0] if branches else points  # no branch: no orbit found at the start
     parameter = first.attrs["parameter"]
     response = parameter == "omega"
     names = [str(n) for n in first["amplitude_name"].values]
@@ -92,12 +104,10 @@ def orbits_figure(orbits, sweeps: Sequence = (), amplitude: str | None = None,
             p = ds["poincare_displacement"].sel(dof=POINCARE_DOF).values
             top.plot(np.repeat(x, p.shape[1]), p.ravel(), ls="none", ms=1.2, alpha=0.5,
                      marker=style["marker"], color=style["color"], zorder=1)
-    periods_seen = []
+    periods_seen = sorted({int(ds.attrs["periods"]) for ds in branches})
     for ds in branches:
         k = int(ds.attrs["periods"])
-        colour = PERIOD_COLOURS.get(k, "#e377c2")
-        if k not in periods_seen:
-            periods_seen.append(k)
+        colour = period_colour(k, periods_seen)
         x = _scaled(parameter, ds[parameter].values)
         y = y_of(ds)
         rho = ds["multiplier_modulus"].max("multiplier").values
@@ -118,6 +128,9 @@ def orbits_figure(orbits, sweeps: Sequence = (), amplitude: str | None = None,
         for ax, yy in ((top, y), (bottom, rho)):
             ax.plot([x], [yy], ls="none", marker=style["marker"], ms=4.5, mfc="none",
                     mew=1.0, color=style["color"], zorder=3)
+    if not branches:
+        top.text(0.5, 0.5, f"no orbit found at the start:\n{points.attrs.get('stop_reason', '')}",
+                 transform=top.transAxes, ha="center", va="center", wrap=True)
     bottom.axhline(1.0, color="#7f7f7f", lw=0.6, zorder=0)
     bottom.set_yscale("log")
     bottom.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
@@ -126,7 +139,7 @@ def orbits_figure(orbits, sweeps: Sequence = (), amplitude: str | None = None,
     bottom.set_ylabel(r"max $|\lambda_i|$")
     exponent = st.PARAMETER_EXPONENT.get(parameter, 0)
     bottom.set_xlabel(st.label(first, parameter, exponent=exponent, wrap=None))
-    drawn = np.concatenate([np.ravel(line.get_ydata()) for line in top.get_lines()])
+    drawn = np.concatenate([np.ravel(line.get_ydata()) for line in top.get_lines()] + [[0.0]])
     y_exponent = st.exponent_for(drawn[np.isfinite(drawn)])
     st.scale_axis(top.yaxis, y_exponent)
     note = st.scale_note(y_exponent)
@@ -137,7 +150,7 @@ def orbits_figure(orbits, sweeps: Sequence = (), amplitude: str | None = None,
                        f"{note}")
     handles = [Line2D([], [], color="#1a1a1a", ls="-", label="stable"),
                Line2D([], [], color="#1a1a1a", ls="--", label="unstable")]
-    handles += [Line2D([], [], color=PERIOD_COLOURS.get(k, "#e377c2"), label=f"period {k}")
+    handles += [Line2D([], [], color=period_colour(k, periods_seen), label=f"period {k}")
                 for k in periods_seen if k != 1]
     handles += [Line2D([], [], ls="none", marker=POINT_STYLE[k]["marker"], mfc="none",
                        color=POINT_STYLE[k]["color"], label=POINT_STYLE[k]["label"])
@@ -150,7 +163,10 @@ def orbits_figure(orbits, sweeps: Sequence = (), amplitude: str | None = None,
     handles += [Line2D([], [], ls="none", marker=SWEEP_STYLE.get(d, SWEEP_STYLE[None])["marker"],
                        color=SWEEP_STYLE.get(d, SWEEP_STYLE[None])["color"],
                        label=SWEEP_STYLE.get(d, SWEEP_STYLE[None])["label"]) for d in directions]
-    top.legend(handles=handles, loc="best", ncols=2)
+    if len(handles) > LEGEND_INSIDE:
+        fig.legend(handles=handles, loc="outside lower center", ncols=6)
+    else:
+        top.legend(handles=handles, loc="best", ncols=2)
     if title:
         fixed = json.loads(first.attrs.get("overrides", "{}"))
         where = "" if response else f", $\\omega$ = {fixed.get('omega')}"

@@ -26,6 +26,9 @@ def main(argv=None) -> int:
     a.add_argument("--paper-book", action="store_true",
                    help="the paper's book (results/book-paper): a note atop its first page "
                         "says that the complete book supersedes it")
+    a.add_argument("--orbits", nargs="*", default=[], metavar="DIR",
+                   help="the folders of the configured continuations (the orbits chapter "
+                        "reads these only)")
     p = sub.add_parser("parameters", help="write parameters.json from a pipeline config")
     p.add_argument("--config", default="config/config.yaml")
     p.add_argument("-o", "--output", default="results/book/parameters.json")
@@ -34,7 +37,8 @@ def main(argv=None) -> int:
         from .assemble import assemble
 
         out = assemble(args.results, args.book, args.out, parameters=args.parameters,
-                       claims=args.claims, paper_book=args.paper_book)
+                       claims=args.claims, paper_book=args.paper_book,
+                       orbits_folders=args.orbits)
         print(f"cvbvs.report: wrote the book sources to {out}")
         return 0
     import yaml

@@ -91,7 +91,7 @@ def fragments_of(data: BookData) -> dict[str, str]:
     out["multistability.md"] = multistability.multistability_md(data.results,
                                                                 data.params["studies"])
     out["orbits.md"] = orbits.orbits_md(data.results, data.params["studies"],
-                                        data.fold_verdicts, data.claims_by_id)
+                                        data.fold_verdicts, data.claims_by_id, data.orbits)
     return out
 
 
@@ -201,7 +201,7 @@ def _configured_figure(data: BookData, kind: str, stem: str) -> bool:
     if kind == "continuation":
         return f"{stem}-up" in data.continuations
     if kind == "orbits":
-        return True  # the orbits chapter reads every continuation folder of the results
+        return stem in {p.name for p in data.orbits}
     return multistability.has_starts(data.params["studies"])  # a basin needs a study's starts
 
 
@@ -219,10 +219,14 @@ this one.
 
 def assemble(results: str | Path = "results", book: str | Path = "book",
              out: str | Path = "results/book/src", parameters: str | Path | None = None,
-             claims: str | Path | None = None, paper_book: bool = False) -> Path:
-    """``paper_book``: the paper's book (:data:`PAPER_BOOK_NOTE` atop its first page)."""
+             claims: str | Path | None = None, paper_book: bool = False,
+             orbits_folders=()) -> Path:
+    """``paper_book``: the paper's book (:data:`PAPER_BOOK_NOTE` atop its first page).
+    ``orbits_folders``: the configured continuations' folders, the orbits chapter's only
+    input (none: no chapter)."""
     results, book, out = Path(results), Path(book), Path(out)
     data = BookData(results, parameters, claims)
+    data.orbits = [] if paper_book else orbits.orbit_folders(orbits_folders)
     if out.exists():
         shutil.rmtree(out)
     shutil.copytree(book, out, ignore=shutil.ignore_patterns("_build", "__pycache__", ".*"))
@@ -261,7 +265,7 @@ def assemble(results: str | Path = "results", book: str | Path = "book",
         if stem == "dynamics":
             return bool(data.maps or data.continuations)
         if stem == "orbits":
-            return not paper_book and bool(orbits.orbit_folders(results))
+            return bool(data.orbits)
         if stem.startswith("studies/"):
             return stem.split("/", 1)[1] in present
         for key, page in CHAPTER_PAGES.items():

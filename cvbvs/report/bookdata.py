@@ -84,6 +84,8 @@ class BookData:
         #: paper's chapters or claims
         self.maps: dict[str, Path] = {}
         self.continuations: dict[str, dict[float, Any]] = {}
+        #: the configured continuations' folders (the orbits chapter; assemble sets them)
+        self.orbits: list[Path] = []
         self._load_studies()
         self.figures = self._figures()
         #: the claims' words (quote, note, how) and their verdicts, as the claims rule wrote them

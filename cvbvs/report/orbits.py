@@ -1,5 +1,6 @@
-"""The chapter "Periodic orbits and their bifurcations": every continuation of the results
-folder (``results/orbits/<name>``, :mod:`cvbvs.pipeline.orbits`) with its figure and the
+"""The chapter "Periodic orbits and their bifurcations": every continuation the book is
+handed (the configured ones' folders ``results/orbits/<name>``, :mod:`cvbvs.pipeline.orbits`;
+not whatever else lies there) with its figure and the
 table of its located points; on the diagnostic kbN continuation the comparison of the
 located points with the label changes of the brute-force diagram; the jump claims' verdicts
 on the folds (``fold_verdicts`` of the claims file).  Reads files only.
@@ -26,9 +27,11 @@ COMPARED = {"profile": "diagnostic", "parameter": "kbN"}
 EXPLAINING = ("fold", "period-doubling", "neimark-sacker", "branch-point")
 
 
-def orbit_folders(results: str | Path) -> list[Path]:
-    root = in_results(results, paths.orbits_dir("x")).parent
-    return sorted(p for p in root.glob("*") if (p / "points.nc").is_file())
+def orbit_folders(folders) -> list[Path]:
+    """The continuation folders the book was handed (the configured continuations, the
+    book rule's inputs) that hold a points table; never the results folder's whole
+    ``orbits`` tree, where the folders of removed entries may linger."""
+    return [Path(p) for p in folders or () if (Path(p) / "points.nc").is_file()]
 
 
 def _critical(modulus: np.ndarray, argument: np.ndarray) -> tuple[float, float]:
@@ -91,28 +94,143 @@ def label_changes(ds, parameter: str) -> list[dict[str, Any]]:
              "to": labels[i + 1]} for i in range(x.size - 1) if labels[i] != labels[i + 1]]
 
 
-def bracket_rows(changes, located, scale) -> list[list[str]]:
-    """Each label change with the located points inside its bracket, or the nearest one
-    and its distance in grid steps."""
-    rows = []
+#: why a label change has no located point between its two grid values (the keys of the
+#: summary; :func:`classify_changes`)
+UNBRACKETED = {
+    "non-periodic": "between two non-periodic motions: no periodic-orbit bifurcation need "
+                    "lie there",
+    "coexisting": "coexisting attractors: a traced stable orbit of the one side's period "
+                  "goes on across the change (the brute-force start reached another "
+                  "attractor)",
+    "to non-periodic": "between a periodic and a non-periodic motion, the periodic orbit's "
+                       "loss of stability not located inside",
+    "multistable starts": "multistability of the brute-force starts: no stable traced "
+                          "orbit across, but the starts found the one side's motion at the "
+                          "other value too",
+    "periodic": "between two periodic motions, no located point inside and no stable "
+                "traced orbit across",
+}
+
+
+def _stable_at(ds, parameter: str, x: float) -> bool:
+    """Whether a branch dataset has a stable orbit at parameter value x (two neighbouring
+    stable points around it, or one exactly at it)."""
+    v, st = np.asarray(ds[parameter].values, float), np.asarray(ds["stable"].values, bool)
+    if np.any((v == x) & st):
+        return True
+    lo, hi = np.minimum(v[:-1], v[1:]), np.maximum(v[:-1], v[1:])
+    return bool(np.any((lo <= x) & (x <= hi) & st[:-1] & st[1:]))
+
+
+def classify_changes(changes, branches, located, parameter: str,
+                     starts: dict | None = None) -> list[dict[str, Any]]:
+    """Each label change with its verdict: "bracketed" (the located points between its two
+    values) or the key of :data:`UNBRACKETED` why not, with the nearest located point.
+    ``starts``: value -> the motions the brute-force study's several starts reached there."""
+    from ..continuation.seeds import label_period
+
+    starts = starts or {}
+    out = []
     for c in changes:
         inside = [p for p in located if c["lower"] <= p["value"] <= c["upper"]]
+        found = (starts.get(c["lower"], []), starts.get(c["upper"], []))
+        row = {**c, "inside": inside, "nearest": None, "across": [], "starts": found}
+        k_from, k_to = label_period(c["from"]), label_period(c["to"])
+        # a point of the orbits that change: of period k_from or k_to, or a period doubling
+        # of period k/2 into one of them
+        row["related"] = any(p["periods"] in (k_from, k_to) or (
+            p["kind"] == "period-doubling" and 2 * p["periods"] in (k_from, k_to))
+            for p in inside)
         if inside:
-            found = ", ".join(f"{p['kind']} at {scaled(p['value'], scale, 7)}" for p in inside)
-            verdict = "bracketed"
-        elif located:
+            row["verdict"] = "bracketed"
+        elif k_from is None and k_to is None:
+            row["verdict"] = "non-periodic"
+        else:
+            # the orbit of the one side still stable at the other side's value
+            row["across"] = [i for i, b in enumerate(branches)
+                             for k, x in ((k_from, c["upper"]), (k_to, c["lower"]))
+                             if k is not None and int(b.attrs["periods"]) == k
+                             and _stable_at(b, parameter, x)]
+            both = c["from"] in found[1] or c["to"] in found[0]
+            row["verdict"] = ("coexisting" if row["across"] else
+                              "multistable starts" if both else
+                              "to non-periodic" if None in (k_from, k_to) else "periodic")
+        if not inside and located:
             step = c["upper"] - c["lower"]
             near = min(located, key=lambda p: min(abs(p["value"] - c["lower"]),
                                                   abs(p["value"] - c["upper"])))
-            dist = min(abs(near["value"] - c["lower"]), abs(near["value"] - c["upper"])) / step
-            found = (f"none; nearest: {near['kind']} at {scaled(near['value'], scale, 7)}, "
-                     f"{num(dist, 3)} grid steps outside")
-            verdict = "not bracketed"
+            row["nearest"] = (near, min(abs(near["value"] - c["lower"]),
+                                        abs(near["value"] - c["upper"])) / step)
+        out.append(row)
+    return out
+
+
+def bracket_rows(classified, scale) -> list[list[str]]:
+    """The table's rows of :func:`classify_changes`."""
+    rows = []
+    for r in classified:
+        if r["verdict"] == "bracketed":
+            # one entry per point: a point met again on a switched branch is listed once
+            named = dict.fromkeys(f"{p['kind']} (period {p['periods']}) at "
+                                  f"{scaled(p['value'], scale, 7)}" for p in r["inside"])
+            found = ", ".join(named)
+            why = "bracketed"
         else:
-            found, verdict = "none located", "not bracketed"
-        rows.append([f"[{scaled(c['lower'], scale, 6)}, {scaled(c['upper'], scale, 6)}]",
-                     esc(f"{c['from']} → {c['to']}"), found, verdict])
+            found = "none"
+            if r["nearest"]:
+                near, dist = r["nearest"]
+                found += (f"; nearest: {near['kind']} (period {near['periods']}) at "
+                          f"{scaled(near['value'], scale, 7)}, {num(dist, 3)} grid steps "
+                          f"outside")
+            why = UNBRACKETED[r["verdict"]]
+            if r["across"]:
+                why += " (branch " + ", ".join(str(i) for i in sorted(set(r["across"]))) + ")"
+        starts = " | ".join(", ".join(m) or "–" for m in r["starts"])
+        rows.append([f"[{scaled(r['lower'], scale, 6)}, {scaled(r['upper'], scale, 6)}]",
+                     esc(f"{r['from']} → {r['to']}"), esc(starts), found, why])
     return rows
+
+
+def start_motions(ds, parameter: str) -> dict[float, list[str]]:
+    """value -> the motions of the distinct attractors the several starts of a study reached
+    there ({} for a study of one start)."""
+    if "attractor_motion" not in ds:
+        return {}
+    attrs = ds["attractor_motion"].attrs
+    names = dict(zip(np.asarray(attrs["flag_values"]).tolist(),
+                     [m.replace("_", "-") for m in attrs["flag_meanings"].split()]))
+    out = {}
+    for x, codes in zip(np.asarray(ds[parameter].values, float),
+                        np.asarray(ds["attractor_motion"].values, float)):
+        out[float(x)] = list(dict.fromkeys(names.get(int(c), str(int(c)))
+                                           for c in codes if np.isfinite(c) and c >= 0))
+    return out
+
+
+def bracket_counts(classified) -> dict[str, int]:
+    """{"changes": n, "bracketed": n, <UNBRACKETED key>: n ...}."""
+    counts = {"changes": len(classified), "bracketed": 0, "bracketed by the changing "
+              "periods": 0, **{k: 0 for k in UNBRACKETED}}
+    for r in classified:
+        counts[r["verdict"]] += 1
+        counts["bracketed by the changing periods"] += bool(r["inside"] and r["related"])
+    return counts
+
+
+def compare_with_sweep(path: Path, branches, points) -> tuple[list, dict[str, int]]:
+    """The label changes of the brute-force diagram at ``path`` inside the continued range,
+    classified (:func:`classify_changes`), and their counts."""
+    import json
+
+    job = json.loads(points.attrs["job"])
+    parameter = job["parameter"]
+    located = [r for r in points_rows(branches, points) if r["kind"] in EXPLAINING]
+    lo, hi = min(job["start"], job["stop"]), max(job["start"], job["stop"])
+    ds = load_analysed(path, ("attractor_motion",))
+    changes = [c for c in label_changes(ds, parameter) if lo <= c["lower"] and c["upper"] <= hi]
+    classified = classify_changes(changes, branches, located, parameter,
+                                  start_motions(ds, parameter))
+    return classified, bracket_counts(classified)
 
 
 def comparison_md(results: Path, folder: Path, branches, points, studies: dict) -> str:
@@ -123,8 +241,6 @@ def comparison_md(results: Path, folder: Path, branches, points, studies: dict) 
     job = json.loads(points.attrs["job"])
     parameter, omega = job["parameter"], job["fixed"].get("omega")
     scale = display_scale(parameter)
-    located = [r for r in points_rows(branches, points) if r["kind"] in EXPLAINING]
-    lo, hi = min(job["start"], job["stop"]), max(job["start"], job["stop"])
     out = []
     for name, rec in studies.items():
         if (rec.get("parameter") != parameter or rec.get("profile_name", rec.get("profile"))
@@ -134,18 +250,22 @@ def comparison_md(results: Path, folder: Path, branches, points, studies: dict) 
         path = in_results(results, paths.analysed_file(name, paths.format_number(omega)))
         if not path.is_file():
             continue
-        ds = load_analysed(path)
-        changes = [c for c in label_changes(ds, parameter)
-                   if lo <= c["lower"] and c["upper"] <= hi]
-        rows = bracket_rows(changes, located, scale)
-        n_in = sum(r[-1] == "bracketed" for r in rows)
-        out.append(f"**Against the brute-force study `{name}`**: {len(changes)} label changes between neighbouring grid values inside the "
-                   f"continued range, {n_in} of them with a located point (fold, period "
-                   f"doubling, Neimark–Sacker or branch point) between the two values.\n")
-        if rows:
+        classified, counts = compare_with_sweep(path, branches, points)
+        why = "; ".join(f"{counts[k]} {UNBRACKETED[k].split(':')[0]}" for k in UNBRACKETED
+                        if counts[k])
+        out.append(f"**Against the brute-force study `{name}`**: {counts['changes']} label "
+                   f"changes between neighbouring grid values inside the continued range, "
+                   f"{counts['bracketed']} of them with a located point (fold, period "
+                   f"doubling, Neimark–Sacker or branch point) between the two values "
+                   f"({counts['bracketed by the changing periods']} with one on an orbit of "
+                   f"the period of either label, or a period doubling into it)"
+                   + (f"; not bracketed: {why}" if why else "") + ".\n")
+        if classified:
             out.append(table([f"bracket of {TEXT_SYMBOLS.get(parameter, parameter)}"
                               + _unit(parameter),
-                              "label change", "located points inside", "verdict"], rows) + "\n")
+                              "label change", "the starts' attractors (lower | upper)",
+                              "located points inside", "verdict"],
+                             bracket_rows(classified, scale)) + "\n")
     return "\n".join(out) or (f"No brute-force study of `{folder.name}`'s profile, parameter "
                               f"and ω was in the results to compare with.\n")
 
@@ -166,29 +286,51 @@ def fold_verdicts_md(fold_verdicts: dict, claims_by_id: dict) -> str:
     return table(["claim", "the paper's words", "verdict on folds", "continuations"], rows) + "\n"
 
 
+def _branches_md(branches) -> str:
+    """What was traced: each branch, or (many branches) counts by period and stop reason."""
+    from collections import Counter
+
+    if len(branches) <= 6:
+        return ", ".join(f"{len(b.step)} period-{b.attrs['periods']} orbits "
+                         f"(stopped: {b.attrs['stop_reason']})" for b in branches)
+    count = Counter((int(b.attrs["periods"]), b.attrs["stop_reason"]) for b in branches)
+    orbits = sum(len(b.step) for b in branches)
+    return (f"{len(branches)} branches, {orbits} orbits; by period and stop: "
+            + ", ".join(f"period {k} stopped {why}: {n}" for (k, why), n in sorted(count.items())))
+
+
 def orbits_md(results: str | Path, studies: dict, fold_verdicts: dict,
-              claims_by_id: dict) -> str:
-    """The generated part of the chapter."""
+              claims_by_id: dict, folders=()) -> str:
+    """The generated part of the chapter: the continuations of ``folders``."""
     import json
 
     from ..pipeline.orbits import read_orbits
 
     results = Path(results)
     out = []
-    for folder in orbit_folders(results):
+    for folder in orbit_folders(folders):
         branches, points = read_orbits(folder)
         job = json.loads(points.attrs["job"])
         name = folder.name
         parameter = job["parameter"]
         sym = TEXT_SYMBOLS.get(parameter, parameter)
         at = "" if parameter == "omega" else f" at ω = {num(job['fixed'].get('omega'))}"
-        kinds = ", ".join(f"{len(b.step)} period-{b.attrs['periods']} orbits "
-                          f"(stopped: {b.attrs['stop_reason']})" for b in branches)
         scale = display_scale(parameter)
         out.append(f"## `{name}`: {sym} from {scaled(job['start'], scale)} to "
                    f"{scaled(job['stop'], scale)}{_unit(parameter)}{at}, profile "
                    f"{points.attrs['profile_name']}\n")
-        out.append(f"Branches: {kinds}.\n")
+        if job.get("seeds"):
+            out.append("Seeded from the brute-force study's attractors: one seed per run of "
+                       "equal period-k labels, traced both ways until it loses stability, "
+                       "switched at its period doublings and branch points.\n")
+        if points.attrs.get("status", "ok") == "no-orbit":
+            out.append(f"No orbit found at the start: {esc(points.attrs['stop_reason'])}.\n")
+        else:
+            out.append(f"Branches: {_branches_md(branches)}.\n")
+        failures = json.loads(points.attrs.get("failures", "[]"))
+        if failures and points.attrs.get("status", "ok") != "no-orbit":
+            out.append(f"Not traced ({len(failures)}): " + "; ".join(
+                esc(f"{f['at']}: {f['reason']}") for f in failures) + ".\n")
         stem = paths.orbits_figure_stem(name)
         if in_results(results, stem + ".png").is_file():
             caption = (f"Continuation {name}: stable orbits solid, unstable dashed, located "

@@ -40,7 +40,8 @@ rule book:
         tables=all_tables(),
         figures=all_figures(),
         maps=all_maps(),
-        orbits=all_orbits() + all_orbit_figures(),  # continuation.smk
+        orbits=all_orbits(),  # continuation.smk: the orbits chapter reads these only
+        orbit_figures=all_orbit_figures(),
         parameters=paths.BOOK_PARAMETERS,
         claims=paths.CLAIMS,
         config=str(BOOK_DIR / "_config.yml"),
@@ -58,6 +59,7 @@ rule book:
         (rm -rf {params.root}/_build \
          && python -m cvbvs.report assemble --results results --book $(dirname {input.config:q}) \
               --parameters {input.parameters:q} --claims {input.claims:q} \
+              --orbits {input.orbits:q} \
               --out {params.root}/src {params.kind} \
          && jupyter-book build {params.root}/src --path-output {params.root} -W -n --keep-going \
         ) > {log:q} 2>&1

@@ -33,6 +33,8 @@ rule continue_orbits:
         kernel=KERNEL,
         code=ORBIT_SOURCES,
         profile=lambda w: profile_file(ORBITS[w.name].job),
+        # a `seeds: sweep` entry's brute-force diagram (its job names the file)
+        seeds=lambda w: [ORBITS[w.name].job.seeds] if ORBITS[w.name].job.seeds else [],
     output:
         directory(paths.orbits_dir("{name}")),
     params:

@@ -51,6 +51,7 @@ use rule book as paper_book with:
         figures=[f"{paths.figure_stem(name)}.png" for name in PAPER_FIGURE_NAMES],
         parameters=paths.PAPER_BOOK_PARAMETERS,
         claims=paths.PAPER_CLAIMS,
+        orbits=[],  # no orbits chapter: no continuation is a study of the paper
         config=str(BOOK_DIR / "_config.yml"),
         sources=BOOK_SOURCES,
         code=REPORT_SOURCES,
