@@ -23,7 +23,8 @@ classified, counts = compare_with_sweep(sweep, branches, points)
 for row in bracket_rows(classified, 1e10):
     print(" | ".join(row))
 seconds = sum(json.loads(b.attrs["stats"]).get("seconds", 0.0) for b in branches)
-print("RESULT " + " ".join(f"{k.replace(' ', '_')}={v}" for k, v in counts.items())
+print("RESULT " + " ".join(f"{k.replace(', ', '_').replace(' ', '_')}={v}"
+                          for k, v in counts.items())
       + f" branches={len(branches)} points={points.sizes['point']}"
       f" failures={len(json.loads(points.attrs.get('failures', '[]')))}"
       f" tracing_seconds={seconds:.1f}")

@@ -275,6 +275,60 @@ def test_seeded_from_the_brute_force_period_two_states_the_points_bracket_both_c
     assert any(b.periods == 4 and origin is not None for b, origin in pairs)
 
 
+class PitchforkMap:
+    """z1 -> (1 + sinh p) z1 - z1^3, z2 -> z2 / 2: the fixed point z1 = 0 meets the branch
+    z1^2 = sinh p at p = 0 (a pitchfork; its multiplier 1 + sinh p passes +1 without a
+    fold; sinh, not p, so that no secant step lands exactly on the singular point)."""
+
+    dim = 2
+    amplitude_names = ("z1",)
+
+    def __init__(self, p):
+        self.p = p
+
+    def __call__(self, z, periods=1, *, jacobian=False, dense_per_period=0):
+        from types import SimpleNamespace
+
+        z = np.asarray(z, float)
+        z1, p = z[0], self.p
+        state = np.array([(1 + np.sinh(p)) * z1 - z1**3, 0.5 * z[1]])
+        J = np.array([[1 + np.sinh(p) - 3 * z1**2, 0.0], [0.0, 0.5]])
+        dense = np.array([z, state]) if dense_per_period else None
+        return SimpleNamespace(state=state, jacobian=J if jacobian else None, dense=dense,
+                               status="ok")
+
+
+class PitchforkFamily:
+    dim = 2
+    amplitude_names = ("z1",)
+
+    def period_map(self, p):
+        return PitchforkMap(float(p))
+
+    def amplitude(self, dense):
+        return np.array([np.ptp(dense[:, 0]) / 2])
+
+
+def test_switch_at_a_branch_point_follows_the_other_branch():
+    """Along z1 = 0 from p = -0.5 the pitchfork is located at p = 0 as a branch point; the
+    switch lands on z1^2 = sinh p (the closed form), not back on z1 = 0, and its orbits are
+    stable (multiplier 1 - 2 sinh p)."""
+    from cvbvs.continuation.arclength import switch_at_branch_point
+
+    settings = ContinuationSettings(dense_per_period=1, ds_max=0.05, state_scale=1.0)
+    family = PitchforkFamily()
+    trivial = trace_branch(family, "p", np.zeros(2), -0.5, 0.5, periods=1, settings=settings)
+    (bp,) = trivial.points
+    assert bp.kind == "branch-point" and abs(bp.parameter) < 1e-9
+    other = switch_at_branch_point(family, "p", bp, trivial, settings=settings)
+    assert other.stop_reason == "bound" and len(other) > 5
+    z1, p = other.states[:, 0], other.values
+    assert np.all(np.abs(z1) > 0) and np.allclose(z1**2, np.sinh(p), rtol=0, atol=1e-10)
+    expected = 1 - 2 * np.sinh(p)  # and z2's 0.5: the multipliers come ordered by modulus
+    assert np.abs(other.multipliers - expected[:, None]).min(axis=1).max() <= 1e-9
+    assert other.stable[1:].all()
+
+
 # --- the forced van der Pol oscillator: a Neimark-Sacker point ----------------------------
 
 VDP = VanDerPol(eps=0.1, gamma=0.5, omega=1.3)

@@ -256,13 +256,14 @@ def test_label_changes_are_bracketed_or_given_the_reason_why_not():
                                           "bracketed by the changing periods": 1,
                                           "non-periodic": 1,
                                           "coexisting": 1, "to non-periodic": 1,
-                                          "multistable starts": 1, "periodic": 0}
+                                          "multistable starts": 1, "periodic": 0,
+                                          "coexisting, the starts found both": 0}
     rows = bracket_rows(classified, 1.0)
     assert "period-doubling (period 1) at 2.5" in rows[0][3]
     # 3.8 is 0.2 grid steps below the bracket [4, 5]
     assert "period-doubling (period 2) at 3.8, 0.2 grid steps outside" in rows[1][3]
     assert rows[3][2] == r"quasi-periodic, period-3 \| period-3"
-    assert rows[4][4].endswith("(branch 2)")
+    assert rows[4][4].endswith("(branch 2); the starts did not find both")
 
 
 def test_a_start_without_an_orbit_is_a_recorded_result(tmp_path):

@@ -79,6 +79,10 @@ SHRINK = 0.5  #: step reduction after a hard one, or a failed step
 LOCATION_MAX_TRIALS = 60  #: correctors spent locating one bifurcation point at most
 #: a corrector's iterates may stray this many step lengths from the predicted point
 STRAY = 2.0
+#: ... and this many switch offsets off a bifurcation point: off the pitchfork of the
+#: diagnostic kbN continuation near 1.0088e11 the converged first point lies 3.5 offsets
+#: from the predicted one (its parameter moves), which STRAY refused
+SWITCH_STRAY = 10.0
 
 class PeriodMapLike(Protocol):
     dim: int
@@ -467,7 +471,7 @@ def switch_at_doubling(family: MapFamily, name: str, point: BifurcationPoint,
         raise ValueError(f"switch_branch: a {point.kind} point is not a period doubling")
     tracer = _tracer_like(family, branch, 2 * branch.periods, settings)
     v = np.append(np.real(point.eigenvector) / tracer.scale, 0.0)
-    return _switch(tracer, name, point, v, "period doubling")
+    return _switch(tracer, name, point, branch, v, "period doubling")
 
 
 def switch_at_branch_point(family: MapFamily, name: str, point: BifurcationPoint,
@@ -498,7 +502,16 @@ def switch_at_branch_point(family: MapFamily, name: str, point: BifurcationPoint
     v = null[0] - (null[0] @ t) / (t @ t) * t if t @ t > 0 else null[0]
     if np.linalg.norm(v) < 1e-3:  # null[0] was the old tangent itself
         v = null[1] - (null[1] @ t) / (t @ t) * t
-    return _switch(tracer, name, point, v, "branch point")
+    return _switch(tracer, name, point, branch, v, "branch point")
+
+
+def _distance(tracer: Tracer, x: np.ndarray, branch: Branch) -> float:
+    """Scaled distance of x from the polygon through the points of ``branch``."""
+    X = np.array([tracer.x_of(z, p) for z, p in zip(branch.states, branch.values)])
+    a, d = X[:-1], np.diff(X, axis=0)
+    f = np.clip(np.einsum("ij,ij->i", x - a, d) / np.maximum(np.einsum("ij,ij->i", d, d),
+                                                            1e-300), 0.0, 1.0)
+    return float(np.min(np.linalg.norm(x - a - f[:, None] * d, axis=1)))
 
 
 def _tracer_like(family, branch: Branch, periods: int, settings) -> Tracer:
@@ -508,18 +521,22 @@ def _tracer_like(family, branch: Branch, periods: int, settings) -> Tracer:
                   state_scale=branch.stats.get("state_scale"))
 
 
-def _switch(tracer: Tracer, name: str, point: BifurcationPoint, v: np.ndarray,
-            what: str) -> Branch:
-    """The branch of ``tracer``'s period started switch_offset off ``point`` along v."""
+def _switch(tracer: Tracer, name: str, point: BifurcationPoint, branch: Branch,
+            v: np.ndarray, what: str) -> Branch:
+    """The branch of ``tracer``'s period started switch_offset off ``point`` of ``branch``
+    along v (refused when the corrector falls back onto ``branch``)."""
     settings = tracer.settings
     v = v / np.linalg.norm(v)
     x_star = tracer.x_of(point.state, point.parameter)
     try:
         first = tracer.correct(x_star + settings.switch_offset * v, v,
-                               radius=STRAY * settings.switch_offset)
+                               radius=SWITCH_STRAY * settings.switch_offset)
     except Failure as err:
         raise ContinuationError(f"switch_branch: no period-{tracer.k} orbit off the {what} "
                                 f"at {name} = {point.parameter} ({err.reason})") from None
+    if _distance(tracer, first.x, branch) < 0.5 * settings.switch_offset:
+        raise ContinuationError(f"switch_branch: the corrector off the {what} at {name} = "
+                                f"{point.parameter} fell back onto the branch it left")
     first.tangent = tracer.tangent(first, v)
     out = tracer.branch(name, *tracer.trace(first))
     out.origin = point

@@ -152,6 +152,7 @@ def classify_changes(changes, branches, located, parameter: str,
                              if k is not None and int(b.attrs["periods"]) == k
                              and _stable_at(b, parameter, x)]
             both = c["from"] in found[1] or c["to"] in found[0]
+            row["starts_agree"] = both  # the starts found one side's motion at the other too
             row["verdict"] = ("coexisting" if row["across"] else
                               "multistable starts" if both else
                               "to non-periodic" if None in (k_from, k_to) else "periodic")
@@ -185,6 +186,8 @@ def bracket_rows(classified, scale) -> list[list[str]]:
             why = UNBRACKETED[r["verdict"]]
             if r["across"]:
                 why += " (branch " + ", ".join(str(i) for i in sorted(set(r["across"]))) + ")"
+                why += ("; the starts found both" if r.get("starts_agree") else
+                        "; the starts did not find both")
         starts = " | ".join(", ".join(m) or "–" for m in r["starts"])
         rows.append([f"[{scaled(r['lower'], scale, 6)}, {scaled(r['upper'], scale, 6)}]",
                      esc(f"{r['from']} → {r['to']}"), esc(starts), found, why])
@@ -209,11 +212,14 @@ def start_motions(ds, parameter: str) -> dict[float, list[str]]:
 
 def bracket_counts(classified) -> dict[str, int]:
     """{"changes": n, "bracketed": n, <UNBRACKETED key>: n ...}."""
-    counts = {"changes": len(classified), "bracketed": 0, "bracketed by the changing "
-              "periods": 0, **{k: 0 for k in UNBRACKETED}}
+    counts = {"changes": len(classified), "bracketed": 0,
+              "bracketed by the changing periods": 0, **{k: 0 for k in UNBRACKETED},
+              "coexisting, the starts found both": 0}
     for r in classified:
         counts[r["verdict"]] += 1
         counts["bracketed by the changing periods"] += bool(r["inside"] and r["related"])
+        counts["coexisting, the starts found both"] += bool(r["verdict"] == "coexisting"
+                                                            and r.get("starts_agree"))
     return counts
 
 
@@ -253,6 +259,9 @@ def comparison_md(results: Path, folder: Path, branches, points, studies: dict) 
         classified, counts = compare_with_sweep(path, branches, points)
         why = "; ".join(f"{counts[k]} {UNBRACKETED[k].split(':')[0]}" for k in UNBRACKETED
                         if counts[k])
+        if counts["coexisting"]:
+            why += (f" ({counts['coexisting, the starts found both']} of them with both "
+                    f"found by the study's several starts too)")
         out.append(f"**Against the brute-force study `{name}`**: {counts['changes']} label "
                    f"changes between neighbouring grid values inside the continued range, "
                    f"{counts['bracketed']} of them with a located point (fold, period "
@@ -299,6 +308,32 @@ def _branches_md(branches) -> str:
             + ", ".join(f"period {k} stopped {why}: {n}" for (k, why), n in sorted(count.items())))
 
 
+def _failures_md(failures: list, parameter: str) -> str:
+    """The seeds not traced and the switches that failed (the points file's ``failures``)."""
+    scale = display_scale(parameter)
+    sym = TEXT_SYMBOLS.get(parameter, parameter)
+    known = [f["at"] for f in failures if "value" in f["at"]
+             and f["reason"] == "on a branch traced already"]
+    other = [f for f in failures if "value" in f["at"] and f not in
+             [g for g in failures if g["at"] in known]]
+    switches = [f for f in failures if "origin" in f["at"]]
+    out = []
+    if known:
+        out.append(f"Seeds whose orbit lies on a branch traced already ({len(known)}), at "
+                   f"{sym}{_unit(parameter)} = " + ", ".join(
+                       f"{scaled(a['value'], scale, 6)} (period {a['periods']})" for a in known)
+                   + ".")
+    if other:
+        out.append(f"Seeds that converged to no orbit ({len(other)}): " + "; ".join(
+            f"{scaled(f['at']['value'], scale, 6)} (period {f['at']['periods']}): "
+            f"{esc(f['reason'])}" for f in other) + ".")
+    if switches:
+        out.append(f"Switches that found no branch ({len(switches)}): " + "; ".join(
+            f"branch {f['at']['origin'][0]}, point {f['at']['origin'][1]}: "
+            f"{esc(f['reason'].removeprefix('switch_branch: '))}" for f in switches) + ".")
+    return "\n\n".join(out) + "\n"
+
+
 def orbits_md(results: str | Path, studies: dict, fold_verdicts: dict,
               claims_by_id: dict, folders=()) -> str:
     """The generated part of the chapter: the continuations of ``folders``."""
@@ -329,8 +364,7 @@ def orbits_md(results: str | Path, studies: dict, fold_verdicts: dict,
             out.append(f"Branches: {_branches_md(branches)}.\n")
         failures = json.loads(points.attrs.get("failures", "[]"))
         if failures and points.attrs.get("status", "ok") != "no-orbit":
-            out.append(f"Not traced ({len(failures)}): " + "; ".join(
-                esc(f"{f['at']}: {f['reason']}") for f in failures) + ".\n")
+            out.append(_failures_md(failures, parameter))
         stem = paths.orbits_figure_stem(name)
         if in_results(results, stem + ".png").is_file():
             caption = (f"Continuation {name}: stable orbits solid, unstable dashed, located "
