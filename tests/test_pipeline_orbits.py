@@ -19,6 +19,10 @@ CONFIG = {
         "wsweep": {"profile": "literal", "parameter": "omega",
                    "grid": {"values": [1.8, 1.95, 2.1]}, "fixed": FIXED,
                    "continuation": "both"},
+        # a plain sweep (fresh starts) for the seeded continuation
+        "kbs": {"profile": "literal", "parameter": "kbN",
+                "grid": {"values": [1.0e12, 1.05e12, 1.1e12]}, "omegas": [1.95],
+                "fixed": {k: v for k, v in FIXED.items() if k != "kbN"}},
     },
     "continuation": {
         "fr": {"profile": "literal", "parameter": "omega", "start": 1.8, "stop": 2.1,
@@ -26,6 +30,10 @@ CONFIG = {
         "kb": {"profile": "literal", "parameter": "kbN", "start": 1.0e12, "stop": 1.1e12,
                "fixed": {**{k: v for k, v in FIXED.items() if k != "kbN"}, "omega": 1.95},
                "settings": dict(ORBIT_SETTINGS)},  # not one object: YAML would alias it
+        "kbseed": {"profile": "literal", "parameter": "kbN", "start": 1.0e12, "stop": 1.1e12,
+                   "fixed": {**{k: v for k, v in FIXED.items() if k != "kbN"}, "omega": 1.95},
+                   "sweep": "kbs", "seeds": "sweep",
+                   "settings": {**ORBIT_SETTINGS, "max_unstable": 2}},
     },
 }
 
@@ -52,12 +60,32 @@ def test_the_omega_sweeps_continue_the_state(project):
 
 
 @pytest.mark.pipeline
+def test_a_seeded_continuation_starts_from_the_sweep_s_attractors(project):
+    """seeds: sweep -- the job reads the sweep's analysed dataset (an input of its rule)
+    and traces the branch through its settled states both ways from the middle value."""
+    import json
+
+    from cvbvs.analysis.study import open_analysed
+    from cvbvs.pipeline.orbits import read_orbits
+
+    ds = open_analysed(project / "results/analysed/kbs/omega1.95.nc", ("motion_label",))
+    labels = [str(v) for v in ds["motion_label"].values]
+    branches, points = read_orbits(project / "results/orbits/kbseed")
+    assert points.attrs["status"] == "ok"
+    if labels == ["period-1"] * 3:  # one run of period-1: one seed at its middle value
+        seeded = [b for b in branches if json.loads(b.attrs["seed"])]
+        assert [json.loads(b.attrs["seed"])["value"] for b in seeded] == [1.05e12] * 2
+        assert [float(b["kbN"].values[0]) for b in seeded] == [1.05e12] * 2
+    assert branches, labels
+
+
+@pytest.mark.pipeline
 def test_every_file_is_cf(project):
     from cf_check import cf_problems
 
     files = sorted((project / "results/orbits").rglob("*.nc")) + sorted(
         (project / "results/analysed").glob("wsweep-*/*.nc"))
-    assert {f.parent.name for f in files} >= {"fr", "kb", "wsweep-up", "wsweep-down"}
+    assert {f.parent.name for f in files} >= {"fr", "kb", "kbseed", "wsweep-up", "wsweep-down"}
     assert any(f.name == "points.nc" for f in files)
     for f in files:
         assert cf_problems(f) == [], f
@@ -78,8 +106,9 @@ def test_a_change_of_one_entry_reruns_only_it(project):
     write_config(project, config)
     assert dry_run_counts(project).get("continue_orbits") == 1  # still the max_points edit
     write_config(project, CONFIG)
-    # an edit of the continuation core reruns both continuations and no simulation
+    # an edit of the continuation core reruns every continuation and no simulation
     core = project / "cvbvs/continuation/branch.py"
     core.write_text(core.read_text() + "\n# an edit\n")
     counts = dry_run_counts(project)
-    assert counts.get("continue_orbits") == 2 and "simulate_batch" not in counts, counts
+    assert counts.get("continue_orbits") == len(CONFIG["continuation"]), counts
+    assert not {"simulate_batch", "simulate_value"} & set(counts), counts
