@@ -111,8 +111,8 @@ class OrbitFamily:
             if self.settings.transient_periods:
                 value = pmap(z0, self.settings.transient_periods)
                 if value.status != "ok":
-                    raise ProfileError(f"continuation: the motion from rest at "
-                                       f"{self.parameter} = {p} is unbounded")
+                    raise ContinuationError(f"continuation: the motion from rest at "
+                                            f"{self.parameter} = {p} is unbounded")
                 z0 = value.state
         z0 = np.asarray(z0, dtype=float)
         if z0.shape != (self.dim,):

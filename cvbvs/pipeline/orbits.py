@@ -72,14 +72,13 @@ class OrbitJob:
     seeds: str | None = None
 
     def run(self, progress=None) -> "OrbitRun":
-        """The continued branch(es), then those switched onto at period doublings
-        (settings.switch_depth deep); a switched branch's origin is (the index of the
-        branch, the index of its point) it started from, None for the others.
-        :func:`frequency_response` switches itself; its branches are matched to their origin
-        by :attr:`Branch.origin`.  With ``seeds``, the branches of every seed that
-        dataset gives (:func:`seeds_of`).  No orbit
-        at the start (a :class:`ContinuationError`) is a result too: no branch, and why.
-        ``progress``: called after each seed (:func:`cvbvs.continuation.seeds.trace_seeds`)."""
+        """The branch from ``start``, then those switched onto at period doublings
+        (settings.switch_depth deep; in omega the branches of :func:`frequency_response`); a
+        switched branch's origin is (the index of the branch, the index of its point) it
+        started from, None for the others.  With ``seeds``, the branches of every seed that
+        dataset gives (:func:`seeds_of`).  No orbit at the start (a
+        :class:`ContinuationError`) is a result too: no branch, and why.  ``progress``:
+        called after each seed (:func:`cvbvs.continuation.seeds.trace_seeds`)."""
         from .. import continuation as core
         from ..continuation.seeds import switch_all
         from .jobs import _profile
@@ -95,14 +94,12 @@ class OrbitJob:
                                        or "the sweep has no period-k label to seed from")
             return OrbitRun(pairs, [{"at": w, "reason": r} for w, r in failures], reason)
         try:
-            if self.parameter == "omega" and self.periods == 1:
-                branches = list(core.frequency_response(profile, self.fixed, self.start,
-                                                        self.stop, settings=settings))
-                return OrbitRun([(b, _origin_of(b, branches)) for b in branches])
             main = core.continue_orbits(profile, self.fixed, self.parameter, self.start,
                                         self.stop, periods=self.periods, settings=settings)
         except core.ContinuationError as err:
             return OrbitRun([], [], str(err))
+        # as frequency_response does in omega, but a switch that fails is recorded, and the
+        # branches traced are kept
         family = core.orbits.OrbitFamily(profile, self.fixed, self.parameter, settings)
         pairs, failed = switch_all(family, self.parameter, [(main, None)], settings=settings,
                                    kinds=("period-doubling",))
@@ -159,15 +156,6 @@ def seeds_of(path: str | Path, parameter: str, start: float, stop: float) -> lis
     # a value without a settled state seeds nothing and ends its run
     labels = [labels[i] if np.all(np.isfinite(z)) else "no state" for i, z in zip(keep, states)]
     return seeds_from_labels(x[keep], labels, states)
-
-
-def _origin_of(branch, branches: list):
-    """(branch index, point index) of the point ``branch`` was switched from, or None."""
-    for b, other in enumerate(branches):
-        for j, point in enumerate(other.points):
-            if branch.origin is point:
-                return (b, j)
-    return None
 
 
 @dataclass(frozen=True)
