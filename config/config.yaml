@@ -390,6 +390,8 @@ studies:
 # Floquet multipliers and located folds, period doublings and Neimark-Sacker points, a NetCDF
 # per branch in results/orbits/<name>.  `sweep` names the brute-force study drawn beneath.
 # Settings: cvbvs.continuation.ContinuationSettings (defaults there, with the reasons).
+# `seeds: sweep` starts the branches from the attractors of the `sweep` study instead of from
+# rest at `start` (cvbvs.continuation.seeds).
 continuation:
   fr-literal:
     description: Frequency response of the literal profile at the paper's fixed values

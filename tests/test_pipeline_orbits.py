@@ -72,11 +72,12 @@ def test_a_seeded_continuation_starts_from_the_sweep_s_attractors(project):
     labels = [str(v) for v in ds["motion_label"].values]
     branches, points = read_orbits(project / "results/orbits/kbseed")
     assert points.attrs["status"] == "ok"
-    if labels == ["period-1"] * 3:  # one run of period-1: one seed at its middle value
-        seeded = [b for b in branches if json.loads(b.attrs["seed"])]
-        assert [json.loads(b.attrs["seed"])["value"] for b in seeded] == [1.05e12] * 2
-        assert [float(b["kbN"].values[0]) for b in seeded] == [1.05e12] * 2
-    assert branches, labels
+    assert labels == ["period-1"] * 3  # one run of period-1: one seed, at its middle value
+    seeded = [b for b in branches if json.loads(b.attrs["seed"])]
+    assert [json.loads(b.attrs["seed"])["value"] for b in seeded] == [1.05e12] * 2
+    assert [float(b["kbN"].values[0]) for b in seeded] == [1.05e12] * 2
+    # one half towards each end of [start, stop]
+    assert sorted(float(b["kbN"].values[-1]) > 1.05e12 for b in seeded) == [False, True]
 
 
 @pytest.mark.pipeline

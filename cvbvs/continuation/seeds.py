@@ -30,7 +30,7 @@ PERIODIC_LABEL = re.compile(r"^period-(\d+)$")
 SWITCH_KINDS = ("period-doubling", "branch-point")
 #: an orbit lies on a traced branch when its state is within this fraction of the branch's
 #: state scale of the branch interpolated at its parameter (the seeds' orbits converge to
-#: newton_tol; the interpolation errs by the branch's curvature over one step, ~1e-3)
+#: newton_tol; the linear interpolation errs by the branch's curvature over one step)
 SAME_ORBIT = 1e-2
 
 
