@@ -115,6 +115,8 @@ def test_seeds_name_the_sweep_s_analysed_dataset_and_need_a_plain_sweep():
     assert kb.job.seeds == "results/analysed/kbN/omega1.95.nc"
     assert OrbitJob.from_json(kb.job.to_json()) == kb.job
     for change, message in ((seeded(periods=2), "continuation.kb.periods: seeds take"),
+                            (seeded(settings={"poincare_phase": 0.5}),
+                             "continuation.kb.settings.poincare_phase: the seeds are"),
                             (lambda c: (seeded()(c), c["continuation"]["kb"].pop("sweep")),
                              "continuation.kb.seeds: 'sweep' seeds from the study")):
         with pytest.raises(ConfigError) as err:

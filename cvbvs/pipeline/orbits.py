@@ -214,6 +214,10 @@ def load_continuations(config: Mapping[str, Any], studies: Mapping[str, Any]
         seeds = None
         if entry.get("seeds") is not None:
             _check_seeds(here, entry, parameter, config)
+            phase = [st.settings.get("poincare_phase", 0.0) for st in _sweeps(sweep, studies)]
+            if phase and phase[0] != getattr(core_settings, "poincare_phase", 0.0):
+                raise ConfigError(f"{here}.settings.poincare_phase: the seeds are the sweep's "
+                                  f"Poincare samples, at phase {phase[0]}")
             from .paths import analysed_file, format_number
 
             seeds = analysed_file(sweep, format_number(fixed["omega"]))
