@@ -249,9 +249,9 @@ def test_seeded_from_the_brute_force_period_two_states_the_points_bracket_both_c
     """The researcher's route (cvbvs.continuation.seeds): no start from rest, only the
     brute-force attractors.  Seeded from its period-2 run alone, traced both ways until it
     loses stability and switched at its points, the located points lie between the grid
-    values of the brute-force changes P1 -> P2 (where the period-2 branch, as a fixed point
-    of the twice-iterated map, meets the period-1 one: a branch point) and P2 -> P4 (a
-    period doubling)."""
+    values of the brute-force changes P1 -> P2 and P2 -> P4, each the period doubling of the
+    period-k orbit (the first met along the period-2 branch traced down, where it merges
+    with the period-1 orbit, not a fold)."""
     periods, states = cascade_settled
     labels = [f"period-{k}" if k else "undecided" for k in periods]
     seeds = [s for s in seeds_from_labels(CASCADE_GRID, labels, states) if s.periods == 2]
@@ -260,12 +260,13 @@ def test_seeded_from_the_brute_force_period_two_states_the_points_bracket_both_c
     pairs, failures = trace_seeds(Family(CASCADE, "gamma"), "gamma", seeds, 0.20, 0.30,
                                   settings=settings)
     assert failures == []
-    located = [(p.kind, p.parameter) for b, _ in pairs for p in b.points]
+    located = [(p.kind, p.periods, p.parameter) for b, _ in pairs for p in b.points]
     for k in (1, 2):
         i = np.flatnonzero(periods == k)[-1]  # the last grid value of period k
         assert periods[i + 1] == 2 * k
-        inside = [kind for kind, g in located if CASCADE_GRID[i] < g < CASCADE_GRID[i + 1]]
-        assert inside, (k, located)
+        inside = {(kind, j) for kind, j, g in located if CASCADE_GRID[i] < g < CASCADE_GRID[i + 1]}
+        # the period-k orbit's doubling, the first met along the period-2 branch traced down
+        assert inside == {("period-doubling", k)}, (k, located)
     # the seed's two halves end where they lose stability, not at the grid's ends
     halves = [b for b, origin in pairs if origin is None]
     assert [b.seed["periods"] for b in halves] == [2, 2]

@@ -79,6 +79,12 @@ SHRINK = 0.5  #: step reduction after a hard one, or a failed step
 LOCATION_MAX_TRIALS = 60  #: correctors spent locating one bifurcation point at most
 #: a corrector's iterates may stray this many step lengths from the predicted point
 STRAY = 2.0
+#: a located +1 crossing of a period-k branch whose orbit repeats after k/2 periods to this
+#: fraction of the state scale is the period doubling of the period-k/2 orbit.  Generous:
+#: the corrector converges slowly there (another branch crosses), and the point is located
+#: less tightly than location_tol -- on the double-well Duffing cascade's period-2 branch
+#: (tests/test_continuation.py) its two points lie 1.6e-3 of the scale apart
+HALF_PERIOD = 1e-2
 #: ... and this many switch offsets off a bifurcation point: off the pitchfork of the
 #: diagnostic kbN continuation near 1.0088e11 the converged first point lies 3.5 offsets
 #: from the predicted one (its parameter moves), which STRAY refused
@@ -421,12 +427,29 @@ class Tracer:
         vector = vectors[:, j]
         if kind != "neimark-sacker":
             vector = np.real(vector * np.exp(-1j * np.angle(vector[np.argmax(np.abs(vector))])))
+        test_value, periods = self.test_value(kind, point), self.k
+        if kind in ("fold", "branch-point") and self._half_period(point):
+            # a +1 of the period-k map where the orbit repeats after k/2 periods: the
+            # period-k orbit born there at the period doubling of the period-k/2 one, met
+            # along the period-k branch (as when a branch seeded at period 2k is traced back)
+            kind, periods = "period-doubling", self.k // 2
         return BifurcationPoint(
             kind=kind, parameter=point.p, state=point.z.copy(), multipliers=mu,
             amplitude=self.family.amplitude(point.dense), index=index,
-            test_value=self.test_value(kind, point), critical=complex(mu[c]),
+            test_value=test_value, critical=complex(mu[c]),
             eigenvector=vector, arclength=arclength_a + float(np.linalg.norm(point.x - a.x)),
-            periods=self.k)
+            periods=periods)
+
+    def _half_period(self, point: Point) -> bool:
+        """Whether the period-k orbit at ``point`` (k even) is a period-k/2 orbit, to
+        HALF_PERIOD of the state scale."""
+        if self.k % 2:
+            return False
+        try:
+            half = self.family.period_map(point.p)(point.z, self.k // 2).state
+        except ValueError:
+            return False
+        return bool(np.max(np.abs(half - point.z)) <= HALF_PERIOD * self.scale)
 
     # --- output -------------------------------------------------------------------------------
     def branch(self, name: str, points: list[Point], arclength: np.ndarray,

@@ -127,7 +127,9 @@ class BifurcationPoint:
     critical: complex = 0.0
     eigenvector: np.ndarray | None = None
     arclength: float = float("nan")  #: scaled arclength along the branch
-    periods: int = 1  #: k of the branch it lies on
+    #: k of the orbit there: the branch's, or half of it at a period doubling met along the
+    #: doubled branch (Tracer.located_point)
+    periods: int = 1
 
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "parameter": self.parameter, "state": self.state.tolist(),

@@ -165,7 +165,7 @@ def frequency_response(profile, overrides: dict[str, Any], omega_start: float,
         if depth >= settings.switch_depth:
             continue
         for point in branch.points:
-            if point.kind == "period-doubling":
+            if point.kind == "period-doubling" and point.periods == branch.periods:
                 child = switch_branch(profile, overrides, "omega", point, branch,
                                       settings=settings)
                 branches.append(child)

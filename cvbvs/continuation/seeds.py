@@ -103,8 +103,8 @@ def switch_all(family: MapFamily, name: str, branches: list, *,
         new = []
         for b in frontier:
             for j, point in enumerate(out[b][0].points):
-                if point.kind not in kinds:
-                    continue
+                if point.kind not in kinds or point.periods != out[b][0].periods:
+                    continue  # (a period doubling met along the doubled branch: it is born)
                 switch = (switch_at_branch_point if point.kind == "branch-point"
                           else switch_at_doubling)
                 try:

@@ -318,6 +318,8 @@ ORBIT_VARIABLES: dict[str, tuple[str, str]] = {
     "kind": ("type of the bifurcation point", "1"),
     "branch": ("index of the branch the point was located on (branchNN.nc)", "1"),
     "index": ("step of the branch after which the point lies", "1"),
+    "periods": ("period k of the orbit at the point, in forcing periods (at a period "
+                "doubling: of the orbit that doubles)", "1"),
     "test_value": ("value of the test function at the located point", "1"),
 }
 
@@ -433,6 +435,7 @@ def points_dataset(c: Continuation, run: OrbitRun) -> "xarray.Dataset":
             parameter: ("point", np.array([p.parameter for _, p in rows], float)),
             "branch": ("point", np.array([b for b, _ in rows], np.int32)),
             "index": ("point", np.array([p.index for _, p in rows], np.int32)),
+            "periods": ("point", np.array([p.periods for _, p in rows], np.int32)),
             "test_value": ("point", np.array([p.test_value for _, p in rows], float)),
             "amplitude": (("point", "amplitude_name"),
                           np.array([np.asarray(p.amplitude, float) for _, p in rows])

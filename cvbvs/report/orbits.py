@@ -40,6 +40,13 @@ def _critical(modulus: np.ndarray, argument: np.ndarray) -> tuple[float, float]:
     return float(modulus[i]), float(np.degrees(argument[i]))
 
 
+def _point_periods(branches, points, i: int) -> int:
+    """k of the orbit at point i (files without ``periods``: its branch's)."""
+    if "periods" in points:
+        return int(points["periods"].values[i])
+    return int(branches[int(points["branch"].values[i])].attrs["periods"])
+
+
 def points_rows(branches, points) -> list[dict[str, Any]]:
     """One row per located point: kind, parameter, the branch's period, the critical
     multiplier, the largest modulus, the amplitudes."""
@@ -53,7 +60,7 @@ def points_rows(branches, points) -> list[dict[str, Any]]:
         mod, arg = _critical(modulus, points["multiplier_argument"].values[i])
         b = int(points["branch"].values[i])
         rows.append({"kind": point_kind(points, i), "value": float(points[parameter].values[i]),
-                     "branch": b, "periods": int(branches[b].attrs["periods"]),
+                     "branch": b, "periods": _point_periods(branches, points, i),
                      "critical_modulus": mod, "critical_degrees": arg,
                      "largest_modulus": float(modulus.max()),
                      "amplitude": dict(zip(names, points["amplitude"].values[i].tolist()))})
@@ -74,7 +81,7 @@ def points_table_md(branches, points) -> str:
     if not rows:
         return "No bifurcation point was located on its branches.\n"
     names = list(rows[0]["amplitude"])
-    headers = (["type", f"{TEXT_SYMBOLS.get(parameter, parameter)}{unit}", "branch (period)",
+    headers = (["type", f"{TEXT_SYMBOLS.get(parameter, parameter)}{unit}", "branch (period of the orbit)",
                 "critical multiplier |λ|, arg λ", "largest |λ|"]
                + [f"amplitude {n}" for n in names])
     body = [[r["kind"], scaled(r["value"], scale, 7), f"{r['branch']} ({r['periods']})",
