@@ -12,6 +12,7 @@ from scipy.linalg import expm
 
 from cvbvs.continuation import ContinuationSettings
 from cvbvs.continuation.arclength import switch_at_doubling, trace_branch
+from cvbvs.continuation.seeds import seeds_from_labels, trace_seeds
 from periodic_maps import Duffing, Family, VanDerPol
 
 SETTINGS = ContinuationSettings(dense_per_period=32, ds_max=0.05)
@@ -202,13 +203,20 @@ def cascade():
 
 
 @pytest.fixture(scope="module")
-def cascade_sweep():
-    """Brute force up the grid from (1, 0), the state carried over: the period at each value."""
-    z, periods = np.array([1.0, 0.0]), []
+def cascade_settled():
+    """Brute force up the grid from (1, 0), the state carried over: the period at each value
+    and the settled state there."""
+    z, periods, states = np.array([1.0, 0.0]), [], []
     for gamma in CASCADE_GRID:
         z, _, k = settle(CASCADE.with_(gamma=float(gamma), rtol=1e-11, atol=1e-12), z, 4000)
         periods.append(k)
-    return np.array(periods)
+        states.append(z)
+    return np.array(periods), np.array(states)
+
+
+@pytest.fixture(scope="module")
+def cascade_sweep(cascade_settled):
+    return cascade_settled[0]
 
 
 def test_period_doublings_lie_between_the_brute_force_period_changes(cascade, cascade_sweep):
@@ -234,6 +242,92 @@ def test_period_two_branch_is_a_brute_force_attractor(cascade):
     scale = np.ptp(d(p2.states[i], 2, dense_per_period=32).dense, axis=0)
     ends = poincare[-2:, :2]
     assert min(np.abs(ends - p2.states[i]).max(axis=1) / scale.max()) <= 1e-8
+
+
+def test_seeded_from_the_brute_force_period_two_states_the_points_bracket_both_changes(
+        cascade_settled):
+    """The researcher's route (cvbvs.continuation.seeds): no start from rest, only the
+    brute-force attractors.  Seeded from its period-2 run alone, traced both ways until it
+    loses stability and switched at its points, the located points lie between the grid
+    values of the brute-force changes P1 -> P2 and P2 -> P4, each the period doubling of the
+    period-k orbit (the first met along the period-2 branch traced down, where it merges
+    with the period-1 orbit, not a fold)."""
+    periods, states = cascade_settled
+    labels = [f"period-{k}" if k else "undecided" for k in periods]
+    seeds = [s for s in seeds_from_labels(CASCADE_GRID, labels, states) if s.periods == 2]
+    assert len(seeds) == 1 and seeds[0].run[0] < seeds[0].value < seeds[0].run[1]
+    settings = ContinuationSettings(dense_per_period=32, ds_max=0.05, max_unstable=2)
+    pairs, failures = trace_seeds(Family(CASCADE, "gamma"), "gamma", seeds, 0.20, 0.30,
+                                  settings=settings)
+    assert failures == []
+    located = [(p.kind, p.periods, p.parameter) for b, _ in pairs for p in b.points]
+    for k in (1, 2):
+        i = np.flatnonzero(periods == k)[-1]  # the last grid value of period k
+        assert periods[i + 1] == 2 * k
+        inside = {(kind, j) for kind, j, g in located if CASCADE_GRID[i] < g < CASCADE_GRID[i + 1]}
+        # the period-k orbit's doubling, the first met along the period-2 branch traced down
+        assert inside == {("period-doubling", k)}, (k, located)
+    # the seed's two halves end where they lose stability, not at the grid's ends
+    halves = [b for b, origin in pairs if origin is None]
+    assert [b.seed["periods"] for b in halves] == [2, 2]
+    assert {b.stop_reason for b in halves} <= {"unstable", "bound"}
+    assert any(b.stop_reason == "unstable" for b in halves)
+    # switched at the period doubling onto the period-4 branch
+    assert any(b.periods == 4 and origin is not None for b, origin in pairs)
+
+
+class PitchforkMap:
+    """z1 -> (1 + sinh p) z1 - z1^3, z2 -> z2 / 2: the fixed point z1 = 0 meets the branch
+    z1^2 = sinh p at p = 0 (a pitchfork; its multiplier 1 + sinh p passes +1 without a
+    fold; sinh, not p, so that no secant step lands exactly on the singular point)."""
+
+    dim = 2
+    amplitude_names = ("z1",)
+
+    def __init__(self, p):
+        self.p = p
+
+    def __call__(self, z, periods=1, *, jacobian=False, dense_per_period=0):
+        from types import SimpleNamespace
+
+        z = np.asarray(z, float)
+        z1, p = z[0], self.p
+        state = np.array([(1 + np.sinh(p)) * z1 - z1**3, 0.5 * z[1]])
+        J = np.array([[1 + np.sinh(p) - 3 * z1**2, 0.0], [0.0, 0.5]])
+        dense = np.array([z, state]) if dense_per_period else None
+        return SimpleNamespace(state=state, jacobian=J if jacobian else None, dense=dense,
+                               status="ok")
+
+
+class PitchforkFamily:
+    dim = 2
+    amplitude_names = ("z1",)
+
+    def period_map(self, p):
+        return PitchforkMap(float(p))
+
+    def amplitude(self, dense):
+        return np.array([np.ptp(dense[:, 0]) / 2])
+
+
+def test_switch_at_a_branch_point_follows_the_other_branch():
+    """Along z1 = 0 from p = -0.5 the pitchfork is located at p = 0 as a branch point; the
+    switch lands on z1^2 = sinh p (the closed form), not back on z1 = 0, and its orbits are
+    stable (multiplier 1 - 2 sinh p)."""
+    from cvbvs.continuation.arclength import switch_at_branch_point
+
+    settings = ContinuationSettings(dense_per_period=1, ds_max=0.05, state_scale=1.0)
+    family = PitchforkFamily()
+    trivial = trace_branch(family, "p", np.zeros(2), -0.5, 0.5, periods=1, settings=settings)
+    (bp,) = trivial.points
+    assert bp.kind == "branch-point" and abs(bp.parameter) < 1e-9
+    other = switch_at_branch_point(family, "p", bp, trivial, settings=settings)
+    assert other.stop_reason == "bound" and len(other) > 5
+    z1, p = other.states[:, 0], other.values
+    assert np.all(np.abs(z1) > 0) and np.allclose(z1**2, np.sinh(p), rtol=0, atol=1e-10)
+    expected = 1 - 2 * np.sinh(p)  # and z2's 0.5: the multipliers come ordered by modulus
+    assert np.abs(other.multipliers - expected[:, None]).min(axis=1).max() <= 1e-9
+    assert other.stable[1:].all()
 
 
 # --- the forced van der Pol oscillator: a Neimark-Sacker point ----------------------------

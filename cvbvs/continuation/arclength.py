@@ -79,6 +79,16 @@ SHRINK = 0.5  #: step reduction after a hard one, or a failed step
 LOCATION_MAX_TRIALS = 60  #: correctors spent locating one bifurcation point at most
 #: a corrector's iterates may stray this many step lengths from the predicted point
 STRAY = 2.0
+#: a located +1 crossing of a period-k branch whose orbit repeats after k/2 periods to this
+#: fraction of the state scale is the period doubling of the period-k/2 orbit.  Generous:
+#: the corrector converges slowly there (another branch crosses), and the point is located
+#: less tightly than location_tol -- on the double-well Duffing cascade's period-2 branch
+#: (tests/test_continuation.py) its two points lie 1.6e-3 of the scale apart
+HALF_PERIOD = 1e-2
+#: ... and this many switch offsets off a bifurcation point: off the pitchfork of the
+#: diagnostic kbN continuation near 1.0088e11 the converged first point lies 3.5 offsets
+#: from the predicted one (its parameter moves), which STRAY refused
+SWITCH_STRAY = 10.0
 
 class PeriodMapLike(Protocol):
     dim: int
@@ -285,6 +295,7 @@ class Tracer:
         points, located = [first], []
         arclength = [start_arclength]
         ds = s.ds
+        unstable = 0  # consecutive unstable points (settings.max_unstable)
         cos_turn = math.cos(math.radians(s.max_turn_deg))
         reason = "max_points"
         while len(points) < s.max_points:
@@ -323,6 +334,10 @@ class Tracer:
             points.append(b)
             if at_bound:
                 reason = "bound"
+                break
+            unstable = unstable + 1 if not bif.stable(b.mu) else 0
+            if s.max_unstable and unstable >= s.max_unstable:
+                reason = "unstable"
                 break
             if b.iterations < s.grow_below:
                 ds = min(ds * GROW, s.ds_max)
@@ -412,12 +427,29 @@ class Tracer:
         vector = vectors[:, j]
         if kind != "neimark-sacker":
             vector = np.real(vector * np.exp(-1j * np.angle(vector[np.argmax(np.abs(vector))])))
+        test_value, periods = self.test_value(kind, point), self.k
+        if kind in ("fold", "branch-point") and self._half_period(point):
+            # a +1 of the period-k map where the orbit repeats after k/2 periods: the
+            # period-k orbit born there at the period doubling of the period-k/2 one, met
+            # along the period-k branch (as when a branch seeded at period 2k is traced back)
+            kind, periods = "period-doubling", self.k // 2
         return BifurcationPoint(
             kind=kind, parameter=point.p, state=point.z.copy(), multipliers=mu,
             amplitude=self.family.amplitude(point.dense), index=index,
-            test_value=self.test_value(kind, point), critical=complex(mu[c]),
+            test_value=test_value, critical=complex(mu[c]),
             eigenvector=vector, arclength=arclength_a + float(np.linalg.norm(point.x - a.x)),
-            periods=self.k)
+            periods=periods)
+
+    def _half_period(self, point: Point) -> bool:
+        """Whether the period-k orbit at ``point`` (k even) is a period-k/2 orbit, to
+        HALF_PERIOD of the state scale."""
+        if self.k % 2:
+            return False
+        try:
+            half = self.family.period_map(point.p)(point.z, self.k // 2).state
+        except ValueError:
+            return False
+        return bool(np.max(np.abs(half - point.z)) <= HALF_PERIOD * self.scale)
 
     # --- output -------------------------------------------------------------------------------
     def branch(self, name: str, points: list[Point], arclength: np.ndarray,
@@ -460,19 +492,74 @@ def switch_at_doubling(family: MapFamily, name: str, point: BifurcationPoint,
     """
     if point.kind != "period-doubling":
         raise ValueError(f"switch_branch: a {point.kind} point is not a period doubling")
-    start, stop = float(branch.stats["start"]), float(branch.stats["stop"])
-    tracer = Tracer(family, 2 * branch.periods, start, stop, settings,
-                    state_scale=branch.stats.get("state_scale"))
+    tracer = _tracer_like(family, branch, 2 * branch.periods, settings)
     v = np.append(np.real(point.eigenvector) / tracer.scale, 0.0)
-    v /= np.linalg.norm(v)
+    return _switch(tracer, name, point, branch, v, "period doubling")
+
+
+def switch_at_branch_point(family: MapFamily, name: str, point: BifurcationPoint,
+                           branch: Branch, *, settings: ContinuationSettings) -> Branch:
+    """The other period-k branch through the branch point ``point`` of ``branch``.
+
+    There the null space of [G_z, G_lam] is two-dimensional: it holds the tangent of
+    ``branch`` and that of the crossing branch.  The new branch starts along the null vector
+    orthogonal to the old tangent (estimated by the chord of the two branch points around
+    ``point``), as at a period doubling.
+    """
+    if point.kind != "branch-point":
+        raise ValueError(f"switch_branch: a {point.kind} point is not a branch point")
+    tracer = _tracer_like(family, branch, branch.periods, settings)
+    x_star = tracer.x_of(point.state, point.parameter)
+    try:
+        _, M, _, z, p = tracer.evaluate(x_star)
+        J = np.c_[M - np.eye(tracer.dim), tracer.g_lam(z, p)]
+    except Failure as err:
+        raise ContinuationError(f"switch_branch: the branch point at {name} = "
+                                f"{point.parameter} could not be evaluated ({err.reason})") \
+            from None
+    null = np.linalg.svd(J)[2][-2:]  # the two smallest right singular vectors
+    i = min(point.index + 1, len(branch) - 1)
+    chord = tracer.x_of(branch.states[i], branch.values[i]) - tracer.x_of(
+        branch.states[point.index], branch.values[point.index])
+    t = null.T @ (null @ chord)  # the old tangent, within the null space
+    v = null[0] - (null[0] @ t) / (t @ t) * t if t @ t > 0 else null[0]
+    if np.linalg.norm(v) < 1e-3:  # null[0] was the old tangent itself
+        v = null[1] - (null[1] @ t) / (t @ t) * t
+    return _switch(tracer, name, point, branch, v, "branch point")
+
+
+def _distance(tracer: Tracer, x: np.ndarray, branch: Branch) -> float:
+    """Scaled distance of x from the polygon through the points of ``branch``."""
+    X = np.array([tracer.x_of(z, p) for z, p in zip(branch.states, branch.values)])
+    a, d = X[:-1], np.diff(X, axis=0)
+    f = np.clip(np.einsum("ij,ij->i", x - a, d) / np.maximum(np.einsum("ij,ij->i", d, d),
+                                                            1e-300), 0.0, 1.0)
+    return float(np.min(np.linalg.norm(x - a - f[:, None] * d, axis=1)))
+
+
+def _tracer_like(family, branch: Branch, periods: int, settings) -> Tracer:
+    """A tracer over the parameter range and state scale of ``branch``."""
+    start, stop = float(branch.stats["start"]), float(branch.stats["stop"])
+    return Tracer(family, periods, start, stop, settings,
+                  state_scale=branch.stats.get("state_scale"))
+
+
+def _switch(tracer: Tracer, name: str, point: BifurcationPoint, branch: Branch,
+            v: np.ndarray, what: str) -> Branch:
+    """The branch of ``tracer``'s period started switch_offset off ``point`` of ``branch``
+    along v (refused when the corrector falls back onto ``branch``)."""
+    settings = tracer.settings
+    v = v / np.linalg.norm(v)
     x_star = tracer.x_of(point.state, point.parameter)
     try:
         first = tracer.correct(x_star + settings.switch_offset * v, v,
-                               radius=STRAY * settings.switch_offset)
+                               radius=SWITCH_STRAY * settings.switch_offset)
     except Failure as err:
-        raise ContinuationError(f"switch_branch: no period-{tracer.k} orbit off the period "
-                                f"doubling at {name} = {point.parameter} ({err.reason})") \
-            from None
+        raise ContinuationError(f"switch_branch: no period-{tracer.k} orbit off the {what} "
+                                f"at {name} = {point.parameter} ({err.reason})") from None
+    if _distance(tracer, first.x, branch) < 0.5 * settings.switch_offset:
+        raise ContinuationError(f"switch_branch: the corrector off the {what} at {name} = "
+                                f"{point.parameter} fell back onto the branch it left")
     first.tangent = tracer.tangent(first, v)
     out = tracer.branch(name, *tracer.trace(first))
     out.origin = point
