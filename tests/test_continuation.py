@@ -77,6 +77,26 @@ def linear_branch():
                         settings=SETTINGS)
 
 
+class FromZeroFamily(Family):
+    """The family with no system below p = 0 (as dx < -0.5 has none: the vehicle would be
+    off the beam)."""
+
+    def period_map(self, p):
+        if p < 0:
+            raise ValueError(f"{self.parameter} = {p} < 0")
+        return super().period_map(p)
+
+
+def test_a_branch_starts_at_the_end_of_the_parameters_domain():
+    # the derivative in the parameter is one-sided there; the response is linear in gamma
+    branch = trace_branch(FromZeroFamily(LINEAR, "gamma"), "gamma", np.zeros(2), 0.0, 1.0,
+                          periods=1, settings=SETTINGS)
+    assert branch.stop_reason == "bound" and branch.values[0] == 0.0
+    assert branch.values[-1] == pytest.approx(1.0)
+    expected = branch.values * abs(linear_response(LINEAR.omega)) / LINEAR.gamma
+    assert np.allclose(branch.amplitude[:, 0], expected, rtol=1e-7, atol=1e-9)
+
+
 def linear_response(omega):
     """x(t) = Re(gamma H e^{i omega t}), H = 1 / (1 - omega^2 + i delta omega)."""
     return LINEAR.gamma / (1 - omega**2 + 1j * LINEAR.delta * omega)

@@ -14,7 +14,8 @@ and s_z a state scale:
   oriented as the previous one;
 * corrector: Newton's method on (G(x) = 0, t_a . (x - x_pred) = 0) with G_z = M - I, M the
   monodromy of the period-k map from the variational equations (PeriodMap(jacobian=True)),
-  and G_p by a central difference, (P^k(z; p + dp) - P^k(z; p - dp)) / 2 dp, dp = fd_step x
+  and G_p by a central difference, (P^k(z; p + dp) - P^k(z; p - dp)) / 2 dp (one-sided at an
+  end of the parameter's domain), dp = fd_step x
   max(|p|, |stop - start|), each side a map of the family rebuilt at p +- dp (for omega the
   period changes with p).  An error in G_p changes only the rate of Newton's convergence and
   the tangent's length, never the converged orbit (G = 0 is met to newton_tol) nor a fold,
@@ -207,11 +208,24 @@ class Tracer:
         value = self._map(z, p, True, True)
         return (value.state - z) / self.scale, value.jacobian, value.dense, z, p
 
+    def _exists(self, p: float) -> bool:
+        try:
+            self.family.period_map(p)
+        except ValueError:
+            return False
+        return True
+
     def g_lam(self, z: np.ndarray, p: float) -> np.ndarray:
-        """dG/dlam (scaled) by the central difference of the module docstring."""
-        up = self._map(z, p + self.dp, False, False).state
-        down = self._map(z, p - self.dp, False, False).state
-        return (up - down) / (2 * self.dp) * self.range / self.scale
+        """dG/dlam (scaled) by the central difference of the module docstring; at an end of
+        the parameter's domain (dx = -0.5 puts the vehicle on the support: beyond it there is
+        no system) by the one-sided difference into the domain."""
+        up, down = p + self.dp, p - self.dp
+        if not self._exists(down):
+            down = p
+        elif not self._exists(up):
+            up = p
+        g = self._map(z, up, False, False).state - self._map(z, down, False, False).state
+        return g / (up - down) * self.range / self.scale
 
     def correct(self, x_pred: np.ndarray, normal: np.ndarray, *,
                 fixed_parameter: bool = False, radius: float = np.inf) -> Point:
