@@ -466,6 +466,65 @@ continuation:
     stop: 0.5
     fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, x0: 0.5, omega: 1.95}
     sweep: dx
+  orbits-mu-w1.15:
+    profile: literal
+    parameter: mu
+    start: 1.592e-2
+    stop: 8.971e-2
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5, omega: 1.15}
+    sweep: mu
+  orbits-mu-w3.15:
+    profile: literal
+    parameter: mu
+    start: 1.592e-2
+    stop: 8.971e-2
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5, omega: 3.15}
+    sweep: mu
+  orbits-fp-w1.15:
+    profile: literal
+    parameter: fp
+    start: 0.505e-2
+    stop: 5.680e-2
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, b: 0.25, x0: 0.5, omega: 1.15}
+    sweep: fp
+  orbits-fp-w3.15:
+    profile: literal
+    parameter: fp
+    start: 0.505e-2
+    stop: 5.680e-2
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, b: 0.25, x0: 0.5, omega: 3.15}
+    sweep: fp
+  orbits-dx-w1.07:
+    profile: literal
+    parameter: dx
+    start: -0.5
+    stop: 0.5
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, x0: 0.5, omega: 1.07}
+    sweep: dx
+  orbits-dx-w2.98:
+    profile: literal
+    parameter: dx
+    start: -0.5
+    stop: 0.5
+    fixed: {kbN: 1.045475e+12, mu: 5.3e-2, fp: 3.1e-2, x0: 0.5, omega: 2.98}
+    sweep: dx
+  # the diagnostic profile along the paper's mu and dx grids too (no brute-force study of
+  # its own to overlay: the chapter shows the branches and their points)
+  orbits-diag-mu:
+    # traced downwards: from rest at mu = 1.592e-2 the motion is unbounded (no orbit to start)
+    profile: diagnostic
+    parameter: mu
+    start: 8.971e-2
+    stop: 1.592e-2
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, b: 0.25, x0: 0.5, omega: 1.95}
+    settings: {transient_periods: 1500}
+  orbits-diag-dx:
+    profile: diagnostic
+    parameter: dx
+    start: -0.5
+    stop: 0.5
+    fixed: {kbN: 1.045475e+12, fp: 3.1e-2, x0: 0.5, omega: 1.95}
+    settings: {transient_periods: 1500}
   orbits-diag-kbN:
     # from rest at 2.945e10 the period-1 orbit loses stability near 1.009e11 and never meets
     # the attractors of the brute-force diagram: the branches start from those (seeds)
