@@ -48,7 +48,8 @@ _lock = threading.Lock()
 
 
 class TaskFailed(RuntimeError):
-    """A command run in a worker exited with a non-zero status (its log says why)."""
+    """A job's command or script ended with a non-zero status, or its worker died (its log
+    says why)."""
 
 
 def _initialise() -> None:
@@ -80,19 +81,25 @@ def _isolated(env: Mapping[str, str]):
                 os.environ[key] = value
 
 
+def _exit_status(stop: SystemExit) -> int:
+    """The status a process ends with on ``stop`` (a message is printed, and means 1)."""
+    if stop.code is None or isinstance(stop.code, int):
+        return stop.code or 0
+    print(stop.code, file=sys.stderr)
+    return 1
+
+
 def run_command(module: str, argv: Sequence[str], log: str | None = None,
                 env: Mapping[str, str] | None = None) -> int:
-    """``python -m module *argv`` in this process, stdout and stderr to ``log`` (appended
-    to nothing: the log is rewritten, as a shell redirection does); the exit status."""
+    """``python -m module *argv`` in this process, stdout and stderr to ``log`` (rewritten,
+    as a shell redirection does); the exit status."""
     stream = open(log, "w") if log else open(os.devnull, "w")
     with stream, contextlib.redirect_stdout(stream), contextlib.redirect_stderr(stream):
         try:
             with _isolated(env or {}):
                 status = importlib.import_module(module).main(list(argv))
         except SystemExit as stop:  # argparse, or a command's own sys.exit
-            status = stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
-            if not isinstance(stop.code, (int, type(None))):
-                print(stop.code, file=sys.stderr)
+            status = _exit_status(stop)
         except BaseException:  # the job fails; its log keeps the traceback
             traceback.print_exc()
             status = 1
@@ -143,7 +150,7 @@ def run_script(path: str, snakemake) -> int:
         with _isolated({}):
             runpy.run_path(path, init_globals={"snakemake": snakemake}, run_name="__main__")
     except SystemExit as stop:
-        return stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
+        return _exit_status(stop)
     except BaseException:
         traceback.print_exc()
         return 1
@@ -161,13 +168,13 @@ def _script_main(argv: Sequence[str]) -> int:
 
 def run_process(module: str, argv: Sequence[str], log: str | None = None,
                 env: Mapping[str, str] | None = None) -> int:
-    """``python -m module *argv`` as a process of its own (what a shell rule runs)."""
+    """``python -m module *argv`` as a process of its own (what a shell rule runs), stdout
+    and stderr to ``log`` (without one: this process's); the exit status."""
     import subprocess
 
-    stream = open(log, "w") if log else open(os.devnull, "w")
-    with stream:
+    with open(log, "w") if log else contextlib.nullcontext() as stream:
         return subprocess.run([sys.executable, "-m", module, *argv], stdout=stream,
-                              stderr=subprocess.STDOUT,
+                              stderr=subprocess.STDOUT if log else None,
                               env={**os.environ, **SINGLE_THREADED, **(env or {})}).returncode
 
 
@@ -208,16 +215,14 @@ def run_workflow_script(path: str, snakemake, log: str | None = None, processes:
     """Run a rule's script with ``snakemake`` (see :func:`run_script`) where :func:`run`
     would run a command."""
     what = f"the script {os.path.basename(path)}"
-    if own_process:
+    if own_process:  # the script writes its own log; its traceback goes to stderr
         import pickle
-        import subprocess
         import tempfile
 
         with tempfile.NamedTemporaryFile(suffix=".pickle") as stream:
             pickle.dump(snakemake, stream)
             stream.flush()
-            status = subprocess.run([sys.executable, "-m", __name__, path, stream.name],
-                                    env={**os.environ, **SINGLE_THREADED}).returncode
+            status = run_process(__name__, [path, stream.name])
     elif processes <= 0:
         status = run_script(path, snakemake)
     else:
