@@ -100,6 +100,20 @@ def test_a_run_that_does_not_settle_is_the_fixed_run_bit_for_bit(runs, mode):
     assert settled.floquet_multipliers.size == 0
 
 
+def test_the_tangent_of_a_settled_run_starts_at_the_first_cycle_found(runs):
+    # lambda is of no use to the test before a cycle is found, so the tangent starts there
+    # (or at the end of the transient), not after settle_min_periods: fewer log growths than
+    # periods after the first test, and lambda within its tolerance.  (Over ~100 periods the
+    # estimate of the period-2 point, -0.019, is not its Floquet value, -0.045: the same
+    # with the tangent started earlier, and why shooting is the default.)
+    for name in ("literal-paper-fixed-values", "literal-low-omega", "diagnostic-period-2"):
+        settled = runs[name]["settled"]
+        assert settled.stop_reason == "settled"
+        first_test = settled.settings.settle_min_periods + 12
+        assert 12 <= settled.log_growth.size <= settled.periods_integrated - first_test
+        assert settled.lyapunov_tolerance_met
+
+
 def test_the_unstable_orbit_shooting_finds_is_not_accepted(runs):
     # what the settled run's first attempt sees: the state after settle_min_periods
     profile, kw, settings, *_ = POINTS["diagnostic-chaotic"]

@@ -150,7 +150,13 @@ def find_cycle(samples: np.ndarray, tol: np.ndarray, first_seen: dict[int, float
 
 
 def run_until_settled(z, system, settings, stepper, arrays, tau0) -> Settled:
-    """Integrate from ``z`` (in place) until the motion settles or the budget is spent."""
+    """Integrate from ``z`` (in place) until the motion settles or the budget is spent.
+
+    The tangent (``settings.lyapunov``) runs from the end of the transient, as in the
+    fixed-length run, or from the first test in the transient that finds a cycle, whichever
+    comes first: before a cycle is found lambda is of no use to the test, and a run that
+    never settles (chaos, a slow transient) would pay for a second trajectory all through its
+    transient.  Such a run is the fixed-length run bit for bit."""
     from ..analysis.lyapunov import batch_means
 
     spp, dpp = settings.steps_per_period, settings.dense_per_period
@@ -159,7 +165,8 @@ def run_until_settled(z, system, settings, stepper, arrays, tau0) -> Settled:
     dstride = spp // dpp
     poincare = np.full((budget, z.size), np.nan)
     dense = np.full((budget * dpp, z.size), np.nan)
-    start = min(settings.settle_min_periods, n_trans)
+    start = min(settings.settle_min_periods, n_trans)  # the first test's samples begin here
+    tangent_start = n_trans  # moved forward to the first test that finds a cycle
     tangent = initial_tangent(z.size) if settings.lyapunov else np.zeros(0)
     n_buffer = max(budget - start, settings.n_lyapunov_max) if settings.lyapunov else 0
     log_growth = np.full(n_buffer, np.nan)
@@ -167,51 +174,60 @@ def run_until_settled(z, system, settings, stepper, arrays, tau0) -> Settled:
     first_seen: dict[int, float] = {}
     shooter = _Shooter(system, settings, stepper, tau0, poincare, dense) \
         if settings.shooting else None
+
+    def grown(period):  # log growths written by the end of ``period``
+        return max(0, period - tangent_start)
+
     period = 0
     while period < budget:
         stop_at = min(budget, max(period + CHUNK_PERIODS, start + CHUNK_PERIODS))
-        if settings.lyapunov and start < n_trans and period < n_trans <= stop_at:
-            stop_at = n_trans  # restart the tangent exactly where the fixed-length run starts
+        if settings.lyapunov and start < n_trans and period < n_trans < stop_at:
+            stop_at = n_trans  # start the tangent exactly where the fixed-length run starts
         if shooter is not None and period < start:
             stop_at = min(stop_at, start)  # the first shot: after the short transient
         advance(z, period * spp, stop_at * spp, stepper, tau0, system.omega_tau, arrays,
                 Record(0, spp, poincare, 0, dstride, dense),
-                Tangent(tangent, start * spp, spp, log_growth), settings.bound, info)
+                Tangent(tangent, tangent_start * spp, spp, log_growth), settings.bound, info)
         period = stop_at
         if info[0] != STATUS_OK:
             return Settled(int(info[0]), int(info[1]), period, 0, "unbounded", poincare,
-                           dense, tangent, log_growth, max(0, period - start), start)
+                           dense, tangent, log_growth, grown(period), tangent_start)
         if shooter is not None and period == start:
             orbit = shooter.first(z, period)
             if orbit is not None:
-                return shooter.settled(orbit, z, period, tangent, log_growth, start)
+                return shooter.settled(orbit, z, period, tangent, log_growth, tangent_start)
         if period >= start + CHUNK_PERIODS:
-            n_growth = period - start
-            if settings.lyapunov:
+            n_growth = grown(period)
+            if not settings.lyapunov:
+                attracts, precise, rate = False, True, None
+            elif n_growth >= CHUNK_PERIODS:
                 iv = batch_means(log_growth[:n_growth])
                 attracts = bool(iv.high < 0)
                 precise = iv.meets(settings.lyapunov_rtol, settings.lyapunov_atol)
                 rate = float(np.exp(iv.high)) if attracts else None
-            else:
-                attracts, precise, rate = False, True, None
+            else:  # no tangent yet, or too short a one
+                attracts, precise, rate = False, False, None
             tol = tolerance(dense[max(0, period - MAX_CYCLE) * dpp:period * dpp],
                             settings.settle_rtol)
             lo = max(start, period - 4 * MAX_CYCLE)
             cycle, contracted = find_cycle(poincare[lo:period], tol, first_seen, rate)
             if cycle and (attracts or contracted) and precise:
                 return Settled(STATUS_OK, int(info[1]), period, cycle, "settled", poincare,
-                               dense, tangent, log_growth, n_growth, start)
+                               dense, tangent, log_growth, n_growth, tangent_start)
             if shooter is not None:
                 orbit = shooter.at_test(z, period, cycle)
                 if orbit is not None:
-                    return shooter.settled(orbit, z, period, tangent, log_growth, start)
-        if settings.lyapunov and period == n_trans and start < n_trans:
+                    return shooter.settled(orbit, z, period, tangent, log_growth,
+                                           tangent_start)
+            if cycle and settings.lyapunov and period < tangent_start:
+                tangent_start = period  # lambda from here on, for the cycle's acceptance
+        if settings.lyapunov and period == n_trans and tangent_start < n_trans:
             # not settled by the end of the transient: from here on the run is the fixed one
             tangent[:] = initial_tangent(z.size)
             log_growth[:] = np.nan
-            start = n_trans
+            tangent_start = n_trans
     return Settled(STATUS_OK, int(info[1]), period, 0, "budget", poincare, dense, tangent,
-                   log_growth, period - start, start)
+                   log_growth, grown(period), tangent_start)
 
 
 class _Shooter:
