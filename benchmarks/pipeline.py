@@ -36,9 +36,11 @@ within 1e-9 of each coordinate's range or inside the fixed run's own period-to-p
 (cvbvs.solve.settle.record_deviation; the smallest coordinates wander by more than 1e-9 of
 their range in the fixed run itself).  Then the rest of the settled run (figures, claims, the
 book): ``paper_book_s``.  ``--paper --full`` also runs the whole default config from clean
-(``full_s``, and ``paper_book_ready_s``: when its paper's book, results/book-paper, appeared;
-both nan without ``--full``).  Last line: ``RESULT paper_s=<settled wall> full_s=<whole
-config> paper_book_ready_s=<...> paper_book_s=<...>
+(``full_s``, ``paper_book_ready_s``: when its paper's book, results/book-paper, appeared,
+its disk and its no-op rerun; nan without ``--full``; with ``--workdir`` its project copy is
+kept there as ``full/``).  Last line: ``RESULT paper_s=<settled wall> full_s=<whole
+config> paper_book_ready_s=<...> disk_full_mb=<...> noop_full_s=<its no-op rerun>
+paper_book_s=<...>
 paper_fixed_s=<fixed wall> speedup_vs_fixed=<ratio> disk_mb=<settled results>
 disk_fixed_mb=<fixed results> kernel_ms_per_value=<settled> kernel_fixed_ms_per_value=<fixed>
 label_agreement=<fraction> max_poincare_dev=<max dev / range> max_dev_vs_own_band=<max dev /
@@ -336,10 +338,12 @@ def full_config(trim: int | None = None) -> dict:
     return config
 
 
-def measure_full(trim: int | None = None) -> dict:
+def measure_full(trim: int | None = None, workdir: str | None = None) -> dict:
     """The whole default config from clean at -j2, the book included (the compiled kernel
-    excepted): its wall time, when the paper's book appeared, and the disk it used."""
-    with tempfile.TemporaryDirectory() as tmp:
+    excepted): its wall time, when the paper's book appeared, and the disk it used.
+    ``workdir``: the run's project copy is kept there as ``full/`` (its results tree for a
+    look, e.g. benchmarks/maps_vs_fixed.py --results)."""
+    with tempfile.TemporaryDirectory(dir=workdir) as tmp:
         where = prepare(full_config(trim), Path(tmp), book=True)
         snakemake(where, "-j2", kernel_target(where))
         paper_book = where / "results" / "book-paper" / "_build" / "html" / "index.html"
@@ -358,6 +362,8 @@ def measure_full(trim: int | None = None) -> dict:
         out = {"full_s": full_s, "paper_book_ready_s": book_s,
                "disk_full_mb": disk_mb(where / "results"),
                "noop_full_s": snakemake(where, "-j2")}
+        if workdir:
+            shutil.move(where, Path(workdir) / "full")
     print(f"full     {full_s:.1f} s, the paper's book after {book_s:.1f} s, "
           f"{out['disk_full_mb']:.0f} MB, no-op rerun {out['noop_full_s']:.1f} s", flush=True)
     return out
@@ -393,10 +399,12 @@ def measure_paper(workdir: str | None = None, trim: int | None = None,
                 trees[stop] = Path(shutil.move(trees[stop], Path(workdir) / f"results-{stop}"))
         cmp = compare_paper(trees["fixed"], trees["settled"])
     print(f"compared {cmp['values']} values; stops of the settled run: {cmp['stops']}")
-    whole = measure_full(trim) if full else {"full_s": float("nan"),
-                                              "paper_book_ready_s": float("nan")}
+    nan = float("nan")
+    whole = measure_full(trim, workdir) if full else {
+        "full_s": nan, "paper_book_ready_s": nan, "disk_full_mb": nan, "noop_full_s": nan}
     print(f"RESULT paper_s={out['settled_s']:.1f} full_s={whole['full_s']:.1f} "
           f"paper_book_ready_s={whole['paper_book_ready_s']:.1f} "
+          f"disk_full_mb={whole['disk_full_mb']:.0f} noop_full_s={whole['noop_full_s']:.1f} "
           f"paper_book_s={out['paper_book_s']:.1f} paper_fixed_s={out['fixed_s']:.1f} "
           f"speedup_vs_fixed={out['fixed_s'] / out['settled_s']:.2f} "
           f"disk_mb={out['settled_mb']:.0f} disk_fixed_mb={out['fixed_mb']:.0f} "
