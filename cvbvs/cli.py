@@ -170,34 +170,39 @@ def cmd_batch(args) -> int:
     from pathlib import Path
 
     from .pipeline.jobs import BatchJob
-    from .pipeline.pointfile import write_point_npz
+    from .pipeline.pointfile import stored_point, write_point_npz
 
     _writable(args.output, directory=not args.cells)
     job = BatchJob.from_json(args.job)
 
-    def run_batch(out: Path) -> list:
-        out.mkdir(parents=True, exist_ok=True)
-        start, n, files = time.perf_counter(), len(job.points), []
+    def run_batch(keep) -> list:
+        """``keep(key, point's job, result, found)`` of each point, in run order."""
+        start, n, kept = time.perf_counter(), len(job.points), []
         arrived = None  # the state a continuation brings to the next point
         for i, (key, point_job, result) in enumerate(job.run(), 1):
             found = _several_starts(result, job.starts,
                                     arrived if result.continued_from is not None else None)
-            files.append(write_point_npz(result, out / f"{key}.npz", job=point_job.to_json(),
-                                         found=found))
+            kept.append(keep(key, point_job, result, found))
             arrived = result.final_state
             if not args.quiet:
                 print(f"[{i}/{n}] {key}: {result.status} (kernel {result.wall_time:.2f} s, "
                       f"{time.perf_counter() - start:.1f} s so far)", file=sys.stderr,
                       flush=True)
-        return files
+        return kept
 
     if not args.cells:
-        run_batch(Path(args.output))
+        out = Path(args.output)
+        out.mkdir(parents=True, exist_ok=True)
+        run_batch(lambda key, point_job, result, found: write_point_npz(
+            result, out / f"{key}.npz", job=point_job.to_json(), found=found))
         return 0
     from .pipeline.mapcells import write_map_cells
 
     study = json.loads(args.cells)
-    write_map_cells(run_batch, study["parameter"], study, args.output)
+    # each point's record as its file would give it back, without the file
+    records = run_batch(lambda key, point_job, result, found: stored_point(
+        result, job=point_job.to_json(), found=found))
+    write_map_cells(records, study["parameter"], study, args.output)
     return 0
 
 

@@ -245,22 +245,32 @@ def open_analysed(path, variables=None):
 
     import xarray as xr
 
-    def pick(ds, skip=()):
-        names = [v for v in (ds.data_vars if variables is None else variables)
-                 if v in ds.data_vars and v not in skip]
-        return ds[names].load()
-
     path = Path(path)
     with xr.open_dataset(path) as a:
-        analysis, attrs = pick(a), dict(a.attrs)
-    gathered = attrs.get(GATHERED_ATTRIBUTE)
-    if not gathered:  # a file that holds both (written by hand or by older code)
-        analysis.attrs = attrs
-        return analysis
-    with xr.open_dataset(path.parent / gathered) as g:
-        base, base_attrs = pick(g, skip=analysis.data_vars), dict(g.attrs)
-    out = xr.merge([base, analysis], combine_attrs="override")
-    out.attrs = {**base_attrs, **attrs}
+        gathered = a.attrs.get(GATHERED_ATTRIBUTE)
+        if not gathered:  # a file that holds both (written by hand or by older code)
+            analysis = _pick(a, variables).load()
+            analysis.attrs = dict(a.attrs)
+            return analysis
+        with xr.open_dataset(path.parent / gathered) as g:
+            return merge_analysed(a, g, variables).load()
+
+
+def _pick(ds, variables, skip=()):
+    names = [v for v in (ds.data_vars if variables is None else variables)
+             if v in ds.data_vars and v not in skip]
+    return ds[names]
+
+
+def merge_analysed(analysed, gathered, variables=None):
+    """The analysed dataset ``analysed`` (an analysed file's content) with the gathered
+    dataset it analyses merged in, as :func:`open_analysed` reads the two files."""
+    import xarray as xr
+
+    analysis = _pick(analysed, variables)
+    out = xr.merge([_pick(gathered, variables, skip=analysis.data_vars), analysis],
+                   combine_attrs="override")
+    out.attrs = {**gathered.attrs, **analysed.attrs}
     return out
 
 

@@ -214,11 +214,18 @@ def cf_encode(ds, step: str = "written") -> "xarray.Dataset":
         if var.dtype.kind in "OU":
             var.encoding.update(dtype="S1", _Encoding="utf-8")
             var.encoding.pop("_FillValue", None)
-    version = json.loads(provenance()["versions"]).get("cvbvs", "absent")
-    line = f"{step} by cvbvs {version} (git commit {git_commit()})"
-    previous = ds.attrs.get("history", "")
-    ds.attrs["history"] = f"{previous}\n{line}" if previous else line
+    ds.attrs["history"] = history(ds.attrs, step)
     return ds
+
+
+def history(attrs: dict, step: str) -> str:
+    """The ``history`` attribute of a file whose attributes are ``attrs``, after a line
+    saying that ``step`` wrote it (the package version and the git commit)."""
+    where = provenance()  # one git call for both
+    version = json.loads(where["versions"]).get("cvbvs", "absent")
+    line = f"{step} by cvbvs {version} (git commit {where['git_commit']})"
+    previous = attrs.get("history", "")
+    return f"{previous}\n{line}" if previous else line
 
 
 def write_netcdf(ds, path: str | os.PathLike, step: str = "written") -> Path:

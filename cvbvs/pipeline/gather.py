@@ -44,14 +44,22 @@ def read_study_points(paths: list, study: dict[str, Any]) -> list:
 
 
 def study_dataset(paths: list, parameter: str, study: dict[str, Any]) -> "xarray.Dataset":
-    """Gather one study's per-value files (one omega) into a Dataset along ``parameter``.
+    """Gather one study's per-value files (one omega) into a Dataset along ``parameter``
+    (:func:`gather_records` of the files' :func:`read_study_points`)."""
+    return gather_records(read_study_points(paths, study), parameter, study)
+
+
+def gather_records(records: list, parameter: str, study: dict[str, Any]) -> "xarray.Dataset":
+    """One study's values (one omega) as a Dataset along ``parameter``; ``records``: the
+    (arrays, metadata) of each value, as :func:`~cvbvs.pipeline.pointfile.read_point_npz`
+    reads them from its file (or :func:`~cvbvs.pipeline.pointfile.stored_point` gives them
+    without one).
 
     Values are sorted so the coordinate is monotonic.  Values with fewer modes (a convergence
     study) are padded with NaN up to the largest n.
     """
     import xarray as xr
 
-    records = read_study_points(paths, study)
     values = [meta["overrides"][parameter] for _, meta in records]
     order = np.argsort(values, kind="stable")
     records = [records[i] for i in order]

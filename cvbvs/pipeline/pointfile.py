@@ -26,8 +26,9 @@ def run_length(result) -> dict[str, Any]:
             "stop_reason": result.stop_reason, "cycle_period": int(result.cycle_period)}
 
 
-def write_point_npz(result, path: str | os.PathLike, job: str = "", found=None) -> Path:
-    """Write one sweep value atomically.  ``job`` is the point's job as JSON
+def point_record(result, job: str = "", found=None) -> tuple[dict[str, np.ndarray], str]:
+    """The arrays and the metadata (as JSON) of one sweep value, as :func:`write_point_npz`
+    stores them.  ``job`` is the point's job as JSON
     (:meth:`cvbvs.pipeline.jobs.PointJob.to_json`); it is stored as the metadata's "spec".
     ``found``: the :class:`~cvbvs.pipeline.multistart.Found` of several starts, stored as
     the metadata's "attractors" (one record per distinct attractor) and "starts"."""
@@ -60,14 +61,29 @@ def write_point_npz(result, path: str | os.PathLike, job: str = "", found=None) 
     arrays = dict(poincare=result.poincare, dense=result.dense,
                   poincare_time=result.poincare_time, dense_time=result.dense_time,
                   q_static=static_equilibrium(result.system), log_growth=result.log_growth,
-                  floquet_multipliers=np.asarray(result.floquet_multipliers, dtype=complex),
-                  meta=np.array(json.dumps(meta)))
+                  floquet_multipliers=np.asarray(result.floquet_multipliers, dtype=complex))
+    return arrays, json.dumps(meta)
+
+
+def write_point_npz(result, path: str | os.PathLike, job: str = "", found=None) -> Path:
+    """Write one sweep value atomically (:func:`point_record`: ``job``, ``found``)."""
+    arrays, meta = point_record(result, job, found)
 
     def write(tmp: Path) -> None:
         with open(tmp, "wb") as fh:
-            np.savez_compressed(fh, **arrays)  # a settled record repeats one cycle
+            # a settled record repeats one cycle
+            np.savez_compressed(fh, **arrays, meta=np.array(meta))
 
     return atomic_write(path, write)
+
+
+def stored_point(result, job: str = "", found=None) -> tuple[dict[str, np.ndarray],
+                                                             dict[str, Any]]:
+    """What :func:`read_point_npz` gives of the file :func:`write_point_npz` writes, without
+    the file: the arrays copied as ``np.save`` lays them out (Fortran order kept only for an
+    array that is Fortran- and not C-contiguous), the metadata through the same JSON."""
+    arrays, meta = point_record(result, job, found)
+    return {k: np.array(v, order="A") for k, v in arrays.items()}, json.loads(meta)
 
 
 #: Keys every per-value file's metadata carries (see :func:`write_point_npz`).
