@@ -164,8 +164,8 @@ def _several_starts(result, starts: dict, arrived=None):
 def cmd_batch(args) -> int:
     """A batch of points (a sweep job): one light .npz per point in the output directory;
     a line per point on stderr (the job's log: progress counted in values, not jobs).
-    ``--cells STUDY``: a regime map's cells instead, to one NetCDF file
-    (:mod:`cvbvs.pipeline.mapcells`)."""
+    ``--cells STUDY``: a regime map's cells instead, to one NetCDF file, gathered and
+    analysed in memory, no per-value file written (:mod:`cvbvs.pipeline.mapcells`)."""
     import json
     from pathlib import Path
 

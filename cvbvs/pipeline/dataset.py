@@ -21,6 +21,7 @@ compliance-checker on every kind of file).
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import subprocess
@@ -61,6 +62,11 @@ def dof_names(n_modes: int) -> list[str]:
 
 def provenance() -> dict[str, str]:
     """Package versions and the git commit, for the attributes of every output."""
+    return {"versions": _versions(), "git_commit": git_commit()}
+
+
+@functools.cache  # a process runs the packages it imported: their versions do not change
+def _versions() -> str:
     import importlib.metadata as md
 
     versions = {}
@@ -70,7 +76,7 @@ def provenance() -> dict[str, str]:
         except md.PackageNotFoundError:
             versions[pkg] = "absent"
     versions["python"] = sys.version.split()[0]
-    return {"versions": json.dumps(versions), "git_commit": git_commit()}
+    return json.dumps(versions)
 
 
 def git_commit() -> str:
@@ -218,10 +224,11 @@ def cf_encode(ds, step: str = "written") -> "xarray.Dataset":
     return ds
 
 
-def history(attrs: dict, step: str) -> str:
+def history(attrs: dict, step: str, where: dict | None = None) -> str:
     """The ``history`` attribute of a file whose attributes are ``attrs``, after a line
-    saying that ``step`` wrote it (the package version and the git commit)."""
-    where = provenance()  # one git call for both
+    saying that ``step`` wrote it: the package version and the git commit of ``where``
+    (:func:`provenance`'s attributes; default: this process's now)."""
+    where = where or provenance()
     version = json.loads(where["versions"]).get("cvbvs", "absent")
     line = f"{step} by cvbvs {version} (git commit {where['git_commit']})"
     previous = attrs.get("history", "")

@@ -59,11 +59,13 @@ def map_cells_through_files(point_files: list, parameter: str, study: dict, work
 
 def as_read_back(ds, name: str, step: str):
     """``ds`` as :func:`~cvbvs.pipeline.dataset.write_netcdf` (``step``) writes it and
-    :func:`~cvbvs.pipeline.dataset.open_dataset` reads it, in what reaches a map cell."""
+    :func:`~cvbvs.pipeline.dataset.open_dataset` reads it, in what reaches a map cell: the
+    ``history`` line (its commit: the one ``ds`` records, read in this process moments ago,
+    as the file's way reads it again)."""
     from .dataset import history
 
     out = ds.copy()
-    out.attrs["history"] = history(ds.attrs, step)
+    out.attrs["history"] = history(ds.attrs, step, where=ds.attrs)
     return out
 
 
