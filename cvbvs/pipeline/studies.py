@@ -151,6 +151,11 @@ class Study:
                 "batch": self.batch, "continuation": self.continuation, "map": self.map,
                 **({"starts": dict(self.starts)} if self.starts else {})}
 
+    def omega_record(self, omega: float) -> str:
+        """The study as one omega's dataset records it (JSON; a batch job's ``--cells``):
+        with that omega only, so that adding a row to a map does not re-gather the others."""
+        return json.dumps({**self.to_dict(), "omegas": [omega]})
+
 
 def batch_job(points: list[Point]) -> BatchJob:
     """The job of a batch: its points in run order, and whether they continue."""

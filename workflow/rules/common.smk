@@ -189,10 +189,7 @@ def study_sims(wildcards):
 
 
 def dataset_study(wildcards):
-    """The study as one omega's dataset records it: with that omega only, so that adding a
-    row to a map does not re-gather the others."""
-    return json.dumps({**STUDIES[wildcards.study].to_dict(),
-                       "omegas": [omega_points(wildcards)[0].omega]})
+    return STUDIES[wildcards.study].omega_record(omega_points(wildcards)[0].omega)
 
 
 def study_point_files(wildcards):
