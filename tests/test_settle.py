@@ -22,6 +22,9 @@ PAPER = dict(transient_periods=200, sampled_periods=200, dense_per_period=16, de
 #: the diagnostic studies' settings, with a smaller Lyapunov budget (the chaotic point would
 #: otherwise take ~14 000 periods)
 DIAGNOSTIC = dict(PAPER, transient_periods=1500, lyapunov_max_periods=2000)
+#: the diagnostic maps' settings (config/config.yaml)
+MAPS = dict(PAPER, transient_periods=1000, sampled_periods=120, dense_periods=120,
+            lyapunov_max_periods=1200)
 LITERAL = dict(mu=5.3e-2, fp=3.1e-2, b=0.25, x0=0.5)
 #: (profile, overrides, settings, what the settled run must do, ... with shooting)
 POINTS = {
@@ -38,6 +41,12 @@ POINTS = {
     # its period-1 orbit is unstable
     "diagnostic-chaotic": ("diagnostic", dict(kbN=1.03075e12, fp=0.03167, b=0.25, x0=0.5,
                                               omega=1.95), DIAGNOSTIC, "budget", "budget"),
+    # chaotic (lambda = +0.69) beside a stable period-1 orbit whose distance the trajectory,
+    # far from it, once shrank three cycles running: shooting must not accept it (a cell of
+    # map-diag-f0 with the maps' settings; accepted at period 298 before LINEAR_REGIME)
+    "diagnostic-chaotic-beside-a-stable-orbit": (
+        "diagnostic", dict(kbN=1.045475e12, fp=3.1e-2, b=0.25, x0=0.5, f0=4.498433e-4,
+                           omega=0.5), MAPS, "budget", "budget"),
 }
 #: the runs of each point: name -> the settings that differ
 MODES = {"fixed": dict(stop="fixed"), "settled": dict(stop="settled"),
@@ -92,8 +101,9 @@ def test_settled_run_gives_the_fixed_runs_label_and_samples(runs, name, mode, tm
 
 
 @pytest.mark.parametrize("mode", ["settled", "shooting"])
-def test_a_run_that_does_not_settle_is_the_fixed_run_bit_for_bit(runs, mode):
-    fixed, settled = runs["diagnostic-chaotic"]["fixed"], runs["diagnostic-chaotic"][mode]
+@pytest.mark.parametrize("name", ["diagnostic-chaotic", "diagnostic-chaotic-beside-a-stable-orbit"])
+def test_a_run_that_does_not_settle_is_the_fixed_run_bit_for_bit(runs, name, mode):
+    fixed, settled = runs[name]["fixed"], runs[name][mode]
     for name in ("poincare", "dense", "final_state", "log_growth", "poincare_time", "dense_time"):
         np.testing.assert_array_equal(getattr(settled, name), getattr(fixed, name), err_msg=name)
     assert settled.periods_integrated == fixed.periods_integrated

@@ -36,7 +36,8 @@ accepted only when
 * the integrated trajectory contracts towards it: its last sample lies within the tolerance
   of the orbit, or the distance of its samples of the orbit's phase falls in each of the
   last :data:`CONTRACTION_CYCLES` cycles by at least half the linearised rate, to at most
-  (1 + |mu_1|^k) / 2 of the cycle before, measured in the orbit's Floquet coordinates (the
+  (1 + |mu_1|^k) / 2 of the cycle before, from near the orbit (:data:`LINEAR_REGIME`: where
+  the linearisation holds), measured in the orbit's Floquet coordinates (the
   eigenvectors of the monodromy matrix, where the linearised map shrinks every coordinate,
   the whole distance by |mu_1|^k or more per cycle; the plain distance of a lightly damped
   complex pair oscillates).  A stable orbit that the trajectory does not yet approach so is
@@ -69,6 +70,14 @@ ATTRACTION = 100.0  #: contraction of the cycle differences that counts as attra
 NOISE_FLOOR = 1e-9
 #: cycles over which the distance to a shot orbit must fall (see the module docstring)
 CONTRACTION_CYCLES = 3
+#: ... and how near the trajectory must be for that fall to count: its latest sample within
+#: LINEAR_REGIME / settle_rtol of the orbit in units of the orbit's tolerance (about 1e-4 of
+#: each coordinate's range plus 1e-3 of the largest range of its half), where the
+#: linearisation holds.  Far from the orbit a chaotic trajectory beside a coexisting stable
+#: orbit shrinks its distance three cycles running by chance, and with the orbit tested again
+#: at every test such a chance comes: measured on map-diag-f0 (omega = 0.5, f0 = 4.498e-4),
+#: accepted at period 298 while the fixed-length run is chaotic, lambda = +0.69 per period
+LINEAR_REGIME = 1e-4
 #: Newton steps of one shooting attempt inside a settled run.  Measured: a literal-profile
 #: paper value is within the tolerance of its orbit after 10 periods (0 steps: one Jacobian
 #: evaluation); the diagnostic profile's default point, still in its non-linear transient
@@ -311,6 +320,8 @@ class _Shooter:
         scaled = np.array(offsets) / scale
         if np.max(np.abs(scaled[0])) <= 1:
             return True
+        if np.max(np.abs(scaled[0])) * self.settings.settle_rtol > LINEAR_REGIME:
+            return False  # too far for the linearised rate to say anything
         _, vectors = np.linalg.eig(orbit.monodromy * (1 / scale)[:, None] * scale[None, :])
         try:
             floquet = np.linalg.solve(vectors, scaled.T.astype(complex))
