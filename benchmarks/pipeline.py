@@ -348,17 +348,21 @@ def measure_full(trim: int | None = None, workdir: str | None = None) -> dict:
         snakemake(where, "-j2", kernel_target(where))
         paper_book = where / "results" / "book-paper" / "_build" / "html" / "index.html"
         start = time.perf_counter()
-        proc = subprocess.Popen(_snakemake_command(where, "-j2"), cwd=where,
-                                env=_snakemake_env(where), stdout=subprocess.DEVNULL,
-                                stderr=subprocess.PIPE, text=True)
-        book_s = float("nan")
-        while proc.poll() is None:
-            if book_s != book_s and paper_book.is_file():
-                book_s = time.perf_counter() - start
-            time.sleep(0.5)
+        # Snakemake's messages to a file: a pipe nobody reads while polling fills up and
+        # stops the run (it did, at 430 values)
+        with open(where / "snakemake.log", "w") as log:
+            proc = subprocess.Popen(_snakemake_command(where, "-j2"), cwd=where,
+                                    env=_snakemake_env(where), stdout=subprocess.DEVNULL,
+                                    stderr=log, text=True)
+            book_s = float("nan")
+            while proc.poll() is None:
+                if book_s != book_s and paper_book.is_file():
+                    book_s = time.perf_counter() - start
+                time.sleep(0.5)
         full_s = time.perf_counter() - start
         if proc.returncode:
-            raise RuntimeError(f"the full run failed: {proc.stderr.read()[-2000:]}")
+            tail = (where / "snakemake.log").read_text()[-2000:]
+            raise RuntimeError(f"the full run failed: {tail}")
         out = {"full_s": full_s, "paper_book_ready_s": book_s,
                "disk_full_mb": disk_mb(where / "results"),
                "noop_full_s": snakemake(where, "-j2")}
@@ -488,8 +492,9 @@ def main() -> None:
     parser.add_argument("--workdir", help="--paper: keep the results trees here")
     parser.add_argument("--trim", type=int, help="--paper: the first N values of each grid")
     parser.add_argument("--full", action="store_true",
-                        help="--paper: also the whole default config from clean (full_s, and "
-                             "when its paper's book appeared; nan without --full)")
+                        help="the whole default config from clean (full_s, when its paper's "
+                             "book appeared, its disk and no-op rerun); with --paper after the "
+                             "paper's runs, in one RESULT line")
     parser.add_argument("--paper-values", action="store_true",
                         help="every value of the paper's studies, settled against fixed, "
                              "simulated in-process (no pipeline): labels, samples, kernel")
@@ -506,6 +511,12 @@ def main() -> None:
         return
     if args.paper:
         measure_paper(args.workdir, args.trim, args.full)
+        return
+    if args.full:  # the whole config alone
+        whole = measure_full(args.trim, args.workdir)
+        print(f"RESULT full_s={whole['full_s']:.1f} "
+              f"paper_book_ready_s={whole['paper_book_ready_s']:.1f} "
+              f"disk_full_mb={whole['disk_full_mb']:.0f} noop_full_s={whole['noop_full_s']:.1f}")
         return
     tiny = yaml.safe_load((ROOT / ".test" / "config" / "config.yaml").read_text())
     measure("tiny", tiny)
