@@ -14,6 +14,8 @@ Poincare sample has no range of its own):
   < 0; its exponential is then the contraction per period used above), or the cycle
   differences contracted by at least ATTRACTION since the first test of the same k;
 * with a tangent, lambda's interval meets its tolerance (lyapunov_rtol / lyapunov_atol).
+  The tangent starts at the first test that finds a cycle (before, lambda is of no use to
+  the test) or at the end of the transient, where the fixed-length run starts it.
 
 Then the run stops and the record the fixed-length run would have made -- Poincare samples of
 periods transient .. transient + sampled, the dense record of its last periods, the final
