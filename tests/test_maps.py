@@ -128,3 +128,36 @@ def test_maps_table_puts_each_map_on_one_row(rows):
     s["name"] = "m"
     line = maps_table_md([s]).splitlines()[2]
     assert line.startswith("| `m` |") and "| 3 of 3 | 9 |" in line and "fp 0.01 … 0.05" in line
+
+
+def test_a_map_says_how_its_cells_stopped_and_how_long_they_ran(rows):
+    """The cells' stop reasons and periods integrated reach the map and its chapter: counted
+    by reason, against the fixed-length budget (transient + sampled periods)."""
+    from cvbvs.pipeline.dataset import stop_reason_attributes
+    from cvbvs.report.dynamics import map_md, map_summary
+    from cvbvs.solve.simulate import STOP_REASONS
+
+    budget = sum(json.loads(rows[0].attrs["settings"])[k]
+                 for k in ("transient_periods", "sampled_periods"))
+    reasons = {1.0: ["settled"] * 6, 2.0: ["shooting"] * 5 + ["budget"],
+               4.0: ["budget"] * 4 + ["unbounded"] * 2}
+    stopped = []
+    for row in rows:
+        names = reasons[row.attrs["omega"]]
+        row = row.copy()
+        row["stop_reason"] = ("fp", np.array([STOP_REASONS.index(r) for r in names], np.int8))
+        stop_reason_attributes(row)
+        row["periods_integrated"] = ("fp", np.array(
+            [budget if r == "budget" else 30 for r in names], np.int32))
+        stopped.append(row)
+    m = regime_map(stopped)
+    assert m["stop_reason"].dims == ("omega", "fp") and m["periods_integrated"].dtype == np.int32
+    assert m["stop_reason"].attrs["flag_meanings"].split() == list(STOP_REASONS)
+    s = map_summary(m)
+    assert s["stops"] == {"settled": 6, "budget": 5, "shooting": 5, "unbounded": 2}
+    assert s["budget_periods"] == budget
+    assert s["mean_periods"] == pytest.approx((5 * budget + 13 * 30) / 18)
+    text = map_md({**s, "name": "m"}, None)
+    assert "on a settled cycle: 6 (33 %)" in text and "by shooting to a stable orbit: 5" in text
+    assert f"fixed-length budget of {budget}" in text
+    assert "stops" not in map_summary(regime_map(rows))  # a map from before: nothing said

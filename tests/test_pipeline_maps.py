@@ -82,6 +82,10 @@ def test_a_map_stores_its_cells_only_and_stacks_its_rows(project):
         assert m.sizes["omega"] == 3 and m.sizes["fp"] == 4
         assert m["omega"].values.tolist() == [1.0, 2.0, 4.0]
         assert m["motion"].attrs["flag_meanings"]
+        # each cell's run length and stop reason, as a per-value dataset keeps them
+        assert m["periods_integrated"].dims == ("omega", "fp")
+        assert (m["periods_integrated"] > 0).all()
+        assert m["stop_reason"].attrs["flag_meanings"].split()[:2] == ["fixed", "settled"]
     assert (project / "results" / "figures" / "maps" / "map.png").stat().st_size > 10_000
 
 

@@ -15,7 +15,10 @@ import numpy as np
 
 #: per-value variables of an analysed study dataset that the map keeps
 MAP_VARIABLES = ("motion", "motion_period", "lyapunov_per_period", "lyapunov_converged",
-                 "status", "spectrum_continuous_fraction")
+                 "status", "spectrum_continuous_fraction",
+                 # how long each cell ran and why it stopped (settings.stop): the run's cost
+                 # and how its label was reached, kept as the per-value datasets keep them
+                 "periods_integrated", "stop_reason")
 #: what :func:`regime_map` reads of each analysed dataset (with the gathered one merged in)
 MAP_INPUTS = MAP_VARIABLES + ("displacement_min", "displacement_max")
 

@@ -18,6 +18,7 @@ time of the lightly damped beam modes, so a fixed number of periods settles less
 from __future__ import annotations
 
 import json
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
@@ -106,6 +107,7 @@ def map_summary(m, record: dict | None = None) -> dict[str, Any]:
         out["lyap_max"] = (float(lam[i, j]), float(omegas[i]), float(values[j]),
                            label_of(int(codes[i, j])), bool(converged[i, j]))
     out["transient_periods"] = transient
+    out.update(stopping(m))
     out["n_unsettled_rows"] = int(unsettled.sum())
     if np.isfinite(m.attrs.get("kernel_seconds", np.nan)):
         out["kernel_seconds"] = float(m.attrs["kernel_seconds"])
@@ -114,6 +116,24 @@ def map_summary(m, record: dict | None = None) -> dict[str, Any]:
     out["n_paper_rows"] = int(paper_rows.sum())
     out["n_rich_paper_omegas"] = int(rich[paper_rows].sum())
     return out
+
+
+def stopping(m) -> dict[str, Any]:
+    """How the map's cells stopped (``stop_reason``: the counts by reason) and the forcing
+    periods they integrated, against the fixed-length budget (transient + sampled periods);
+    empty for a map from before the cells kept them."""
+    if "stop_reason" not in m.variables or "periods_integrated" not in m.variables:
+        return {}
+    meanings = str(m["stop_reason"].attrs["flag_meanings"]).split()
+    codes = np.asarray(m["stop_reason"].values).astype(int).ravel()
+    try:
+        settings = json.loads(m.attrs.get("settings", "{}"))
+        budget = float(settings["transient_periods"]) + float(settings["sampled_periods"])
+    except (KeyError, TypeError, ValueError):
+        budget = np.nan
+    return {"stops": dict(Counter(meanings[c] for c in codes).most_common()),
+            "mean_periods": float(np.mean(m["periods_integrated"].values)),
+            "budget_periods": budget}
 
 
 def rich_bands(omegas, values, rich) -> list[dict[str, Any]]:
@@ -155,6 +175,18 @@ def maps_table_md(summaries: list[dict[str, Any]]) -> str:
                   "ω of rich cells", "range of rich cells"], rows) + "\n"
 
 
+#: what each stop reason (cvbvs.solve.simulate.STOP_REASONS) means for a cell
+STOP_PHRASES = {"settled": "on a settled cycle", "shooting": "by shooting to a stable orbit",
+                "budget": "at the end of the whole budget (motion that did not settle)",
+                "fixed": "after the fixed-length budget (settings.stop: fixed)",
+                "unbounded": "on unbounded motion"}
+
+
+def stops_phrase(stops: dict[str, int], n: int) -> str:
+    return ", ".join(f"{STOP_PHRASES.get(reason, reason)}: {count} ({pct(count, n)})"
+                     for reason, count in stops.items())
+
+
 def map_md(s: dict[str, Any], figure: str | None) -> str:
     p = s["parameter"]
     lines = [f"### Map `{s['name']}`: ω × {p}, profile `{s['profile']}`", ""]
@@ -164,6 +196,11 @@ def map_md(s: dict[str, Any], figure: str | None) -> str:
     if "kernel_seconds" in s:
         lines.append(f"Integration took {num(s['kernel_seconds'], 3)} s of kernel time, "
                      f"{num(1e3 * s['kernel_seconds'] / s['n'], 3)} ms per value.")
+    if "stops" in s:
+        lines.append(f"Its cells stopped {stops_phrase(s['stops'], s['n'])}; they integrated "
+                     f"{num(s['mean_periods'], 3)} forcing periods on average, against a "
+                     f"fixed-length budget of {num(s['budget_periods'])} (transient and "
+                     f"sampled; the Lyapunov estimate may extend a run beyond it).")
     lines.append("")
     order = sorted(s["counts"], key=lambda k: (not k.startswith("period-"),
                                                int(k.split("-")[1]) if k.startswith("period-")
