@@ -13,10 +13,12 @@ study record and CPU seconds) and are reused while that job is unchanged, so com
 with another settled tree costs nothing.
 
 A cell is compared by its ``motion`` and ``motion_period``.  A fixed cell is *resolved* when
-it is not transient or undecided and its row in the fixed run has at most
-:data:`~cvbvs.report.dynamics.UNRESOLVED_ROW` of its cells transient or undecided (the
-book's unresolved rows; its second test, the linear decay over the transient periods, is
-not applied here).  Printed: a line per map; written: every differing cell as a markdown
+it is not transient or undecided and its row is resolved in the book's sense
+(:mod:`cvbvs.report.dynamics`): at most :data:`~cvbvs.report.dynamics.UNRESOLVED_ROW` of the
+row's fixed cells are transient or undecided, and the slowest mode of the linearised system
+decays by at least :data:`~cvbvs.report.dynamics.SETTLED_EFOLDS` e-folds over the transient
+periods at its omega (from the results tree's book ``parameters.json``, ``--parameters``;
+without that file only the first test is applied, and a warning says so).  Printed: a line per map; written: every differing cell as a markdown
 table (``--report``).  Last line: ``RESULT cells=<n> rows=<n> label_agreement=<equal/all>
 resolved_agreement=<equal/resolved> differ_resolved=<n> differ_unresolved=<n>
 fixed_cpu_s=<CPU seconds of the fixed runs, recorded when they ran>``.
@@ -41,7 +43,8 @@ sys.path.insert(0, str(ROOT))
 
 from cvbvs.analysis.regime_map import map_rows  # noqa: E402
 from cvbvs.pipeline import paths  # noqa: E402
-from cvbvs.report.dynamics import UNRESOLVED_CODES, UNRESOLVED_ROW, label_of  # noqa: E402
+from cvbvs.report.dynamics import (SETTLED_EFOLDS, UNRESOLVED_CODES, UNRESOLVED_ROW,  # noqa: E402
+                                   label_of, settling_efolds)
 
 PERIODIC_MAX = 100  #: motion codes 1..99 are period-k (label_of)
 
@@ -129,10 +132,11 @@ def _label(motion: int, period: int) -> str:
     return name if 0 < motion < PERIODIC_MAX or not period else f"{name} (k={int(period)})"
 
 
-def compare_row(study: str, fixed, settled) -> dict:
+def compare_row(study: str, fixed, settled, efolds: float = np.inf) -> dict:
     """One row (omega) of a map: the fixed and the settled cells (datasets over the study's
-    parameter with ``motion``, ``motion_period``, ``lyapunov_per_period``).  Returns the
-    counts and the differing cells."""
+    parameter with ``motion``, ``motion_period``, ``lyapunov_per_period``); ``efolds``: the
+    slowest linear mode's decay over the row's transient (below SETTLED_EFOLDS the row is
+    unresolved).  Returns the counts and the differing cells."""
     parameter = fixed.attrs["parameter"]
     values = np.asarray(fixed[parameter].values)
     if not np.array_equal(values, np.asarray(settled[parameter].values)):
@@ -141,7 +145,7 @@ def compare_row(study: str, fixed, settled) -> dict:
     fm, fk = (np.asarray(fixed[v].values).astype(int) for v in ("motion", "motion_period"))
     sm, sk = (np.asarray(settled[v].values).astype(int) for v in ("motion", "motion_period"))
     unresolved = np.isin(fm, list(UNRESOLVED_CODES))
-    row_resolved = bool(unresolved.mean() <= UNRESOLVED_ROW)
+    row_resolved = bool(unresolved.mean() <= UNRESOLVED_ROW and efolds >= SETTLED_EFOLDS)
     resolved = ~unresolved & row_resolved
     equal = (fm == sm) & (fk == sk)
     fl, sl = (np.asarray(d["lyapunov_per_period"].values, dtype=float)
@@ -153,7 +157,8 @@ def compare_row(study: str, fixed, settled) -> dict:
                   "settled_lambda": float(sl[i])} for i in np.flatnonzero(~equal)]
     return {"cells": int(values.size), "equal": int(equal.sum()),
             "resolved": int(resolved.sum()), "equal_resolved": int((equal & resolved).sum()),
-            "row_resolved": row_resolved, "differing": differing}
+            "row_resolved": row_resolved, "row_settles": bool(efolds >= SETTLED_EFOLDS),
+            "differing": differing}
 
 
 def total(rows: list[dict]) -> dict:
@@ -163,6 +168,7 @@ def total(rows: list[dict]) -> dict:
                                                   "equal_resolved")}
     return {**out, "rows": len(rows), "differing": diff,
             "rows_unresolved": sum(not r["row_resolved"] for r in rows),
+            "rows_unsettled": sum(not r.get("row_settles", True) for r in rows),
             "differ_resolved": sum(c["resolved"] for c in diff),
             "differ_unresolved": sum(not c["resolved"] for c in diff)}
 
@@ -173,11 +179,12 @@ def _fraction(n: int, of: int) -> str:
 
 def report_markdown(per_map: dict[str, dict], header: str) -> str:
     lines = ["# Regime maps: settled against fixed-length labels", "", header, "",
-             "| map | rows | unresolved rows | cells | equal | resolved cells | "
+             "| map | rows | unresolved rows (by linear decay) | cells | equal | resolved cells | "
              "differing, resolved | differing, unresolved |",
              "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for name, t in per_map.items():
-        lines.append(f"| {name} | {t['rows']} | {t['rows_unresolved']} | {t['cells']} | "
+        lines.append(f"| {name} | {t['rows']} | {t['rows_unresolved']} "
+                     f"({t['rows_unsettled']}) | {t['cells']} | "
                      f"{t['equal']} | {t['resolved']} | {t['differ_resolved']} | "
                      f"{t['differ_unresolved']} |")
     diff = [c for t in per_map.values() for c in t["differing"]]
@@ -222,6 +229,9 @@ def main(argv=None) -> int:
                         help="where fixed cells are written and reused (default "
                              "<results>/benchmarks/maps-fixed)")
     parser.add_argument("--jobs", type=int, default=1, help="processes (default 1)")
+    parser.add_argument("--parameters", type=Path,
+                        help="the book's parameters.json, for the rows' linear decay (default "
+                             "<results>/book/parameters.json)")
     parser.add_argument("--report", type=Path,
                         help="markdown file (default <results>/benchmarks/maps-vs-fixed.md)")
     args = parser.parse_args(argv)
@@ -231,6 +241,8 @@ def main(argv=None) -> int:
     fixed_dir = (args.fixed_dir or results / "benchmarks" / "maps-fixed").resolve()
     report = args.report or results / "benchmarks" / "maps-vs-fixed.md"
     kernels = results / Path(paths.KERNEL_DIR).relative_to(paths.RESULTS)
+    records = study_records(args.parameters
+                            or results / Path(paths.BOOK_PARAMETERS).relative_to(paths.RESULTS))
 
     from cvbvs.solve import aot
 
@@ -258,7 +270,7 @@ def main(argv=None) -> int:
         return rec
 
     with ThreadPoolExecutor(args.jobs) as pool:
-        records = list(pool.map(one, batches))
+        runs = list(pool.map(one, batches))
     wall = time.perf_counter() - start
 
     check_settled(results, batches)
@@ -268,29 +280,51 @@ def main(argv=None) -> int:
         fixed = map_rows([load_cells(fixed_dir / b.relative) for b in mine])
         settled = {float(r.attrs["omega"]): r
                    for r in map_rows([load_cells(results / b.relative) for b in mine])}
-        rows = [compare_row(name, f, settled[float(f.attrs["omega"])]) for f in fixed]
+        rows = [compare_row(name, f, settled[float(f.attrs["omega"])],
+                            row_efolds(records.get(name), f)) for f in fixed]
         all_rows += rows
         t = per_map[name] = total(rows)
-        print(f"{name}: rows={t['rows']} (unresolved in the fixed run: {t['rows_unresolved']}) "
+        print(f"{name}: rows={t['rows']} (unresolved in the fixed run: {t['rows_unresolved']}, "
+              f"{t['rows_unsettled']} of them by their linear decay) "
               f"cells={t['cells']} equal={t['equal']} differ_resolved={t['differ_resolved']} "
               f"differ_unresolved={t['differ_unresolved']}", flush=True)
     t = total(all_rows)
-    cpu = sum(r["cpu_s"] for r in records)
-    ran = sum(not r["reused"] for r in records)
+    cpu = sum(r["cpu_s"] for r in runs)
+    ran = sum(not r["reused"] for r in runs)
     header = (f"Settled cells: `{results}`; fixed cells: `{fixed_dir}` ({ran} of "
-              f"{len(records)} batches run now, {wall:.0f} s wall; the fixed runs' CPU "
+              f"{len(runs)} batches run now, {wall:.0f} s wall; the fixed runs' CPU "
               f"{cpu:.0f} s).  Every {args.every}. omega row of {', '.join(names)}.  Resolved: "
-              f"the fixed cell is not transient or undecided and at most "
-              f"{UNRESOLVED_ROW:.0%} of its row is.")
+              f"the fixed cell is not transient or undecided, at most {UNRESOLVED_ROW:.0%} "
+              f"of its row is, and the row's slowest linear mode decays by at least "
+              f"{SETTLED_EFOLDS:g} e-folds over its transient"
+              + ("" if records else " (not applied: no parameters.json)") + ".")
     report.parent.mkdir(parents=True, exist_ok=True)
     report.write_text(report_markdown(per_map, header))
-    print(f"report: {report}; {ran} of {len(records)} fixed batches run now in {wall:.1f} s")
+    print(f"report: {report}; {ran} of {len(runs)} fixed batches run now in {wall:.1f} s")
     print(f"RESULT cells={t['cells']} rows={t['rows']} "
           f"label_agreement={_fraction(t['equal'], t['cells'])} "
           f"resolved_agreement={_fraction(t['equal_resolved'], t['resolved'])} "
           f"differ_resolved={t['differ_resolved']} differ_unresolved={t['differ_unresolved']} "
           f"fixed_cpu_s={cpu:.1f}")
     return 0
+
+
+def study_records(path: Path) -> dict:
+    """The studies' records of the book's parameters.json (their linearisation), or {} with a
+    warning when the file is not there."""
+    try:
+        return json.loads(Path(path).read_text())["studies"]
+    except (OSError, ValueError, KeyError) as err:
+        print(f"warning: no study records in {path} ({err}): a row's linear decay over its "
+              f"transient is not tested", file=sys.stderr)
+        return {}
+
+
+def row_efolds(record: dict | None, cells) -> float:
+    """The e-folds by which the slowest linear mode decays over the transient of the row
+    ``cells`` (inf without a record of its omega: the test is not applied)."""
+    transient = float(json.loads(cells.attrs["settings"])["transient_periods"])
+    return settling_efolds(record or {}, transient).get(float(cells.attrs["omega"]), np.inf)
 
 
 def open_cells(path: Path):

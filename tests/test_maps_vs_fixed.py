@@ -56,6 +56,24 @@ def test_a_row_with_too_many_unresolved_cells_resolves_none():
     assert [c["resolved"] for c in row["differing"]] == [False] * 3
 
 
+def test_a_row_whose_transient_cannot_have_died_out_resolves_none():
+    """The book's second test: the slowest linear mode decays by fewer than SETTLED_EFOLDS
+    e-folds over the transient (omega 1.5 here: 0.5 per unit tau x 20 periods of 2 pi / 1.5)."""
+    fixed, settled = cells([QP] + [P1] * 9), cells([P1] * 10)
+    record = {"linearisation": [{"max_real": -0.05, "omegas": [{"omega": 1.5,
+                                                                 "omega_tau": 1.5}]}]}
+    fixed.attrs["settings"] = json.dumps({"transient_periods": 20})
+    efolds = mvf.row_efolds(record, fixed)
+    assert efolds == pytest.approx(0.05 * 20 * 2 * np.pi / 1.5)  # 4.19 < 10
+    row = mvf.compare_row("m", fixed, settled, efolds)
+    assert not row["row_resolved"] and not row["row_settles"] and row["resolved"] == 0
+    fixed.attrs["settings"] = json.dumps({"transient_periods": 100})  # 20.9 e-folds
+    row = mvf.compare_row("m", fixed, settled, mvf.row_efolds(record, fixed))
+    assert row["row_resolved"] and row["resolved"] == 10 and row["equal_resolved"] == 9
+    assert mvf.row_efolds(None, fixed) == np.inf  # no record: the test is not applied
+    assert mvf.total([row])["rows_unsettled"] == 0
+
+
 def test_the_period_alone_can_differ():
     row = mvf.compare_row("m", cells([TRANSIENT] + [P1] * 9, period=[2] + [1] * 9),
                           cells([TRANSIENT] + [P1] * 9, period=[3] + [1] * 9))
