@@ -21,6 +21,7 @@ study sets them there.  Loading validates every field and names the one that is 
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import math
 from dataclasses import dataclass
@@ -288,6 +289,14 @@ def builtin_profiles() -> list[str]:
     return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
 
 
+@functools.lru_cache(maxsize=64)
+def _parsed(text: str, source: str):
+    """The YAML ``text`` parsed, once per text: a config names a profile in every study and
+    continuation (50 times in the default one), and PyYAML took 22 ms for each, a second
+    of every Snakemake start.  Callers copy it (it is mutable)."""
+    return yamlfile.loads(text, source)
+
+
 def load_profile(name_or_path: str | Path | Mapping[str, Any]) -> Profile:
     """Load and validate a profile: a built-in name (``"literal"``), a YAML path, or a mapping."""
     if isinstance(name_or_path, Profile):
@@ -311,7 +320,7 @@ def load_profile(name_or_path: str | Path | Mapping[str, Any]) -> Profile:
         text = path.read_text()
         source = f"profile {str(path)!r}"
     try:
-        data = yamlfile.loads(text, source)
+        data = copy.deepcopy(_parsed(text, source))
     except yamlfile.YamlFileError as err:  # "profile 'x.yaml': line 3, column 1: ..."
         raise ProfileError(str(err)) from None
     try:
