@@ -184,3 +184,39 @@ def test_settled_is_an_explicit_setting_and_fixed_the_default():
         RunSettings(stop="sometimes")
     with pytest.raises(ValueError, match=r"^settings\.settle_rtol"):
         RunSettings(settle_rtol=0)
+
+
+def test_a_slowly_decaying_cell_is_shot_from_far_and_its_orbit_is_the_long_runs():
+    # a literal-profile map cell above the highest natural frequency: its transient decays by
+    # ~1 % per period, so the maps' fixed-length budget leaves it transient; the trajectory
+    # follows the orbit's linearisation from 2e-2 of its range on, and the orbit shooting
+    # accepts there is the one a fixed-length run 4 000 periods long reaches (no shooting)
+    kw = dict(LITERAL, fp=3.1e-2, omega=314.9384)
+    maps = dict(PAPER, sampled_periods=120, dense_periods=120, lyapunov_max_periods=1200)
+    shot = simulate("literal", **kw, **maps, stop="settled", shooting=True)
+    assert shot.stop_reason == "shooting" and shot.periods_integrated < 50
+    long = simulate("literal", **kw, **dict(maps, transient_periods=4000, lyapunov=False))
+    span = np.ptp(long.dense, axis=0)
+    assert np.max(np.abs(long.poincare[-1] - shot.poincare[-1]) / span) < 1e-9
+    assert np.abs(shot.floquet_multipliers[0]) < 1
+
+
+def test_following_the_linearisation_is_told_from_chance_contraction():
+    from cvbvs.solve.settle import follows_linearisation
+
+    rng = np.random.default_rng(1)
+    mu = np.array([0.99 * np.exp(0.3j), 0.99 * np.exp(-0.3j), 0.5, 0.2])
+    offsets = [rng.normal(size=4) + 1j * rng.normal(size=4)]
+    for _ in range(3):
+        offsets.append(mu * offsets[-1])
+    linear = np.array(offsets[::-1]).T  # latest first
+    assert follows_linearisation(linear, mu).all()
+    # a remainder of half the linear contraction (0.005 of the distance) is the limit
+    nudged = linear.copy()
+    nudged[:, 0] += 0.004 * np.linalg.norm(linear[:, 1]) * np.array([1, 0, 0, 0])
+    assert follows_linearisation(nudged, mu).all()
+    nudged[:, 0] += 0.002 * np.linalg.norm(linear[:, 1]) * np.array([1, 0, 0, 0])
+    assert not follows_linearisation(nudged, mu)[0] and follows_linearisation(nudged, mu)[1:].all()
+    # offsets that shrink by 10 % a cycle, each in a random direction: no linear motion
+    shrinking = np.array([0.9 ** -c * rng.normal(size=4) for c in range(4)]).T
+    assert not follows_linearisation(shrinking.astype(complex), mu).any()

@@ -38,13 +38,15 @@ accepted only when
 * the integrated trajectory contracts towards it: its last sample lies within the tolerance
   of the orbit, or the distance of its samples of the orbit's phase falls in each of the
   last :data:`CONTRACTION_CYCLES` cycles by at least half the linearised rate, to at most
-  (1 + |mu_1|^k) / 2 of the cycle before, from near the orbit (:data:`LINEAR_REGIME`: where
-  the linearisation holds), measured in the orbit's Floquet coordinates (the
+  (1 + |mu_1|^k) / 2 of the cycle before, measured in the orbit's Floquet coordinates (the
   eigenvectors of the monodromy matrix, where the linearised map shrinks every coordinate,
   the whole distance by |mu_1|^k or more per cycle; the plain distance of a lightly damped
-  complex pair oscillates).  A stable orbit that the trajectory does not yet approach so is
-  tested again at every later test, without a new Newton search (the trajectory may still
-  be in its non-linear transient).
+  complex pair oscillates), and the trajectory is where the linearisation holds: near the
+  orbit (:data:`LINEAR_REGIME`), or moving as the linearisation says -- each of those
+  cycles' offset is the one before times the multipliers, to within half the linear
+  contraction (:func:`follows_linearisation`).  A stable orbit that the trajectory does not
+  yet approach so is tested again at every later test, without a new Newton search (the
+  trajectory may still be in its non-linear transient).
 
 Then one whole cycle is integrated from the orbit's state (the run's own steps: the record is
 never made of samples that were not integrated), the record repeats it as above, the run's
@@ -72,13 +74,19 @@ ATTRACTION = 100.0  #: contraction of the cycle differences that counts as attra
 NOISE_FLOOR = 1e-9
 #: cycles over which the distance to a shot orbit must fall (see the module docstring)
 CONTRACTION_CYCLES = 3
-#: ... and how near the trajectory must be for that fall to count: its latest sample within
-#: LINEAR_REGIME / settle_rtol of the orbit in units of the orbit's tolerance (about 1e-4 of
-#: each coordinate's range plus 1e-3 of the largest range of its half), where the
-#: linearisation holds.  Far from the orbit a chaotic trajectory beside a coexisting stable
-#: orbit shrinks its distance three cycles running by chance, and with the orbit tested again
-#: at every test such a chance comes: measured on map-diag-f0 (omega = 0.5, f0 = 4.498e-4),
-#: accepted at period 298 while the fixed-length run is chaotic, lambda = +0.69 per period
+#: ... and where that fall counts: with the latest sample within LINEAR_REGIME / settle_rtol
+#: of the orbit in units of the orbit's tolerance (about 1e-4 of each coordinate's range plus
+#: 1e-3 of the largest range of its half), where the linearisation holds, or farther where
+#: the trajectory is seen to follow the linearisation (:func:`follows_linearisation`).  A
+#: fall alone is no evidence: far from the orbit a chaotic trajectory beside a coexisting
+#: stable orbit shrinks its distance three cycles running by chance, and with the orbit
+#: tested again at every test such a chance comes (measured on map-diag-f0, omega = 0.5,
+#: f0 = 4.498e-4: accepted at period 298 while the fixed-length run is chaotic, lambda =
+#: +0.69 per period).  Nearness alone cost the slowly decaying cells their shooting: a
+#: literal-profile cell at omega = 315 (fp = 0.031) decays by ~1 % per period and is 2.3e-2
+#: of its range from its orbit at the first test, so it ran its whole budget (1 400
+#: periods, 1.2 s) where following the linearisation accepts the orbit at period 11
+#: (0.02 s; the samples of a 4 000-period fixed-length run agree to 9e-13 of the range).
 LINEAR_REGIME = 1e-4
 #: Newton steps of one shooting attempt inside a settled run.  Measured: a literal-profile
 #: paper value is within the tolerance of its orbit after 10 periods (0 steps: one Jacobian
@@ -322,9 +330,8 @@ class _Shooter:
         scaled = np.array(offsets) / scale
         if np.max(np.abs(scaled[0])) <= 1:
             return True
-        if np.max(np.abs(scaled[0])) * self.settings.settle_rtol > LINEAR_REGIME:
-            return False  # too far for the linearised rate to say anything
-        _, vectors = np.linalg.eig(orbit.monodromy * (1 / scale)[:, None] * scale[None, :])
+        multipliers, vectors = np.linalg.eig(orbit.monodromy * (1 / scale)[:, None]
+                                             * scale[None, :])
         try:
             floquet = np.linalg.solve(vectors, scaled.T.astype(complex))
         except np.linalg.LinAlgError:
@@ -334,7 +341,11 @@ class _Shooter:
         allowed = 0.5 * (1 + np.abs(orbit.multipliers[0]) ** k)
         with np.errstate(divide="ignore", invalid="ignore"):
             ratios = distance[:-1] / distance[1:]
-        return bool(np.all(np.isfinite(ratios)) and np.all(ratios <= allowed))
+        if not (np.all(np.isfinite(ratios)) and np.all(ratios <= allowed)):
+            return False
+        if np.max(np.abs(scaled[0])) * self.settings.settle_rtol <= LINEAR_REGIME:
+            return True  # near the orbit, where the linearisation holds
+        return bool(np.all(follows_linearisation(floquet, multipliers)))
 
     def settled(self, orbit, z, period, tangent, log_growth, start) -> Settled:
         """One cycle integrated from the orbit into the run's record, and the run's end."""
@@ -349,6 +360,20 @@ class _Shooter:
         return Settled(int(info[0]), int(info[1]), period + k, k, "shooting", self.poincare,
                        self.dense, tangent, log_growth, max(0, period - start), start,
                        orbit=orbit)
+
+
+def follows_linearisation(floquet: np.ndarray, multipliers: np.ndarray) -> np.ndarray:
+    """For each cycle of ``floquet`` (a trajectory's offsets from an orbit at the orbit's
+    phase, in its Floquet coordinates: a column per cycle, latest first) but the oldest: is
+    its offset the one before times the orbit's ``multipliers`` (the linearised map, diagonal
+    in these coordinates), to within half the linear contraction, (1 - |mu_1|) / 2 of the
+    distance?  Where it is, what the linearisation leaves out is smaller than what it
+    contracts, and the offset shrinks to at most (1 + |mu_1|) / 2 of the one before; a
+    trajectory that passes near the orbit on a chaotic attractor moves otherwise."""
+    predicted = multipliers[:, None] * floquet[:, 1:]
+    remainder = np.linalg.norm(floquet[:, :-1] - predicted, axis=0)
+    margin = 0.5 * (1 - np.max(np.abs(multipliers)))
+    return remainder <= margin * np.linalg.norm(floquet[:, 1:], axis=0)
 
 
 def repeat_cycle(settled: Settled, settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
