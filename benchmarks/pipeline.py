@@ -24,8 +24,12 @@ process per job (``workers: process``) and with warm workers (cvbvs/pipeline/wor
 clean in the same invocation; every per-value file must be equal bit for bit (its wall-clock
 times excepted) and every table byte for byte.  Last line: ``RESULT warm_s=<wall>
 process_s=<wall> speedup_warm=<ratio> warm_cpu_s=<CPU> process_cpu_s=<CPU> cpu_ratio=<ratio>
-values=<n> values_identical=<n> tables=<n>
-tables_identical=<n>``.
+warm_main_cpu_s=<CPU of Snakemake's main process> process_main_cpu_s=<...> values=<n>
+values_identical=<n> tables=<n> tables_identical=<n>``.
+
+``--selection``: the same, with Snakemake's own job selection (``job_selection: snakemake``)
+and with ours (``priority``, cvbvs/pipeline/scheduling.py); ``RESULT priority_s=...
+snakemake_s=... speedup_priority=...`` and the same other keys.
 
 ``--paper``: the paper's studies (config/config.yaml, ``only`` the four sweeps, convergence
 and the examples) run from clean at -j2 in two scratch copies, ``stop: fixed`` then ``stop:
@@ -450,34 +454,59 @@ def same_values(a: Path, b: Path) -> tuple[int, int]:
     return n, same
 
 
-def measure_workers(trim: int | None = None) -> None:
-    """The paper's whole run (figures and book included, the compiled kernel excepted) with a
-    process per job (``workers: process``, what the shell rules ran) and with warm workers,
-    from clean in two scratch copies; then the two trees compared value by value and the
-    tables byte for byte."""
+def snakemake_main_cpu(where: Path, *args: str) -> tuple[float, float]:
+    """(wall, CPU of Snakemake's main process alone) of a run: its /proc/<pid>/stat, read
+    twice a second until it ends (the last reading is at most 0.5 s old)."""
+    start = time.perf_counter()
+    proc = subprocess.Popen(_snakemake_command(where, *args), cwd=where,
+                            env=_snakemake_env(where), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)  # -q rules: a few lines only
+    tick, cpu = os.sysconf("SC_CLK_TCK"), 0.0
+    while proc.poll() is None:
+        try:
+            fields = Path(f"/proc/{proc.pid}/stat").read_text().rsplit(")", 1)[1].split()
+            cpu = (int(fields[11]) + int(fields[12])) / tick  # utime + stime
+        except (OSError, IndexError, ValueError):
+            pass
+        time.sleep(0.5)
+    if proc.returncode:
+        raise RuntimeError(f"snakemake {' '.join(args)} in {where} failed")
+    return time.perf_counter() - start, cpu
+
+
+def compare_modes(key: str, modes: tuple[str, str], trim: int | None = None) -> None:
+    """The paper's whole run (figures and book included, the compiled kernel excepted) with
+    the config's ``key`` set to each of ``modes`` (the baseline first), from clean in two
+    scratch copies; then the two trees compared value by value and the tables byte for
+    byte.  Last line: ``RESULT <mode>_s=<wall> ... speedup_<new>=<ratio> <mode>_cpu_s=<all
+    processes> ... cpu_ratio=<ratio> <mode>_main_cpu_s=<Snakemake's main process> ...
+    values=<n> values_identical=<n> tables=<n> tables_identical=<n>``."""
+    base, new = modes
     with tempfile.TemporaryDirectory() as tmp:
         runs = {}
-        for mode in ("process", "warm"):
+        for mode in modes:
             where = Path(tmp) / mode
             where.mkdir()
-            prepare({**paper_config("settled", trim), "workers": mode}, where, book=True)
+            prepare({**paper_config("settled", trim), key: mode}, where, book=True)
             runs[mode] = where
-        compile_s = snakemake(runs["process"], "-j2", kernel_target(runs["process"]))
-        shutil.copytree(runs["process"] / "results", runs["warm"] / "results")
-        out, cpu = {}, {}
+        compile_s = snakemake(runs[base], "-j2", kernel_target(runs[base]))
+        shutil.copytree(runs[base] / "results", runs[new] / "results")
+        out, cpu, main_cpu = {}, {}, {}
         for mode, where in runs.items():
             before = children_cpu()
-            out[mode] = snakemake(where, "-j2")
+            out[mode], main_cpu[mode] = snakemake_main_cpu(where, "-j2")
             cpu[mode] = children_cpu() - before  # Snakemake and every process it waited for
-            print(f"{mode:8s} {out[mode]:.1f} s, CPU {cpu[mode]:.1f} s (the kernel compiled "
+            print(f"{key}={mode:9s} {out[mode]:.1f} s, CPU {cpu[mode]:.1f} s, of it "
+                  f"Snakemake's main process {main_cpu[mode]:.1f} s (the kernel compiled "
                   f"before: {compile_s:.1f} s)", flush=True)
-        n, same = same_values(runs["process"] / "results", runs["warm"] / "results")
-        tables = sorted((runs["process"] / "results" / "tables").glob("*"))
-        tables_same = sum((runs["warm"] / "results" / "tables" / t.name).read_bytes()
+        n, same = same_values(runs[base] / "results", runs[new] / "results")
+        tables = sorted((runs[base] / "results" / "tables").glob("*"))
+        tables_same = sum((runs[new] / "results" / "tables" / t.name).read_bytes()
                           == t.read_bytes() for t in tables)
-    print(f"RESULT warm_s={out['warm']:.1f} process_s={out['process']:.1f} "
-          f"speedup_warm={out['process'] / out['warm']:.2f} warm_cpu_s={cpu['warm']:.1f} "
-          f"process_cpu_s={cpu['process']:.1f} cpu_ratio={cpu['process'] / cpu['warm']:.2f} "
+    print(f"RESULT {new}_s={out[new]:.1f} {base}_s={out[base]:.1f} "
+          f"speedup_{new}={out[base] / out[new]:.2f} {new}_cpu_s={cpu[new]:.1f} "
+          f"{base}_cpu_s={cpu[base]:.1f} cpu_ratio={cpu[base] / cpu[new]:.2f} "
+          f"{new}_main_cpu_s={main_cpu[new]:.1f} {base}_main_cpu_s={main_cpu[base]:.1f} "
           f"values={n} values_identical={same} "
           f"tables={len(tables)} tables_identical={tables_same}")
 
@@ -502,9 +531,15 @@ def main() -> None:
                         help="--paper-values: these studies instead (e.g. the maps)")
     parser.add_argument("--workers", action="store_true",
                         help="the paper's run with warm workers against a process per job")
+    parser.add_argument("--selection", action="store_true",
+                        help="the paper's run with job_selection: priority against "
+                             "Snakemake's own")
     args = parser.parse_args()
     if args.workers:
-        measure_workers(args.trim)
+        compare_modes("workers", ("process", "warm"), args.trim)
+        return
+    if args.selection:
+        compare_modes("job_selection", ("snakemake", "priority"), args.trim)
         return
     if args.paper_values:
         compare_paper_values(args.trim, args.studies)

@@ -76,6 +76,8 @@ CASES = {
                           "must be one of ['kbN', 'kbL', 'mu', "),
     "unknown-kernel": (_top(kernel="gpu"), None, "kernel", "must be one of ['aot', 'jit']"),
     "unknown-workers": (_top(workers="threads"), None, "workers", "must be one of ['warm', 'process']"),
+    "unknown-job-selection": (_top(job_selection="ilp"), None, "job_selection",
+                              "must be one of ['priority', 'snakemake']"),
     "unknown-method": (_settings(method="euler"), None, "settings.method",
                        "must be one of ['etdrk4', 'rk4']"),
     "unknown-option": (_study("kbN", options={"colour": "red"}), None,

@@ -22,6 +22,15 @@ properties:
     type: string
     enum: [warm, process]
     default: warm
+  job_selection:
+    description: >-
+      how Snakemake picks the next jobs each round: priority (one sort of the ready jobs,
+      cvbvs/pipeline/scheduling.py; the same choice as Snakemake's greedy scheduler) or
+      snakemake (its own selection, whose cost grows with the ready jobs: the baseline of
+      benchmarks/pipeline.py --selection; the same files)
+    type: string
+    enum: [priority, snakemake]
+    default: priority
   only:
     description: >-
       run only these studies (names of entries of `studies`); every study is still validated

@@ -150,6 +150,12 @@ onstart:
     # (cProfile; snakemake/snakemake#3744).  Jobs run here are bounded by -j already.
     if workflow.local_exec and getattr(workflow.scheduler, "job_rate_limiter", None):
         workflow.scheduler.job_rate_limiter = None
+    # ... and each round's job selection walked every ready job several times (~2 600 at
+    # once, ~75 ms a round): the same choice by one sort (cvbvs/pipeline/scheduling.py).
+    from cvbvs.pipeline import scheduling
+
+    if config["job_selection"] == "priority":
+        scheduling.install(workflow)
     if not workflow.use_threads:
         print("cvbvs: force-use-threads is off (is profiles/default in use?): every per-value "
               "job starts a process of its own, several times slower", file=sys.stderr)
