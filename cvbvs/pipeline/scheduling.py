@@ -5,9 +5,11 @@ profile's), a round's job selection walks every ready job several times in Pytho
 computes each job's resource vector and reward, the remaining jobs of the whole DAG and the
 sizes of every ready job's inputs (which our profile tells it to ignore), and then the
 greedy knapsack passes.  With the default config about 2 600 jobs are ready at once, and a
-round cost the main process ~75 ms on the 2-core machine (py-spy) -- more than a settled
-per-value job takes (~40 ms) -- so while the paper's values ran, the two job slots were
-busy only 0.9-1.6 of 2 (README, "Where the time goes").
+settled per-value job takes ~40 ms: while the paper's values ran, the main process kept the
+two job slots busy only 0.9-1.6 of 2 (1.7-2.0 with this; the paper's book after 2.5 min of
+the whole run instead of 4.4).  On the paper's config alone (~1 700 jobs) the main process's
+CPU halves, 47.7 -> 25.8 s, and every file is the same (``benchmarks/pipeline.py
+--selection``; README, "Where the time goes").
 
 :func:`select_by_priority` picks exactly what the greedy scheduler picks when rewards are
 priorities (``scheduler-greedy-omit-prioritize-by-temp-and-input``) and greediness is 1:

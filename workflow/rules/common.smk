@@ -151,7 +151,7 @@ onstart:
     if workflow.local_exec and getattr(workflow.scheduler, "job_rate_limiter", None):
         workflow.scheduler.job_rate_limiter = None
     # ... and each round's job selection walked every ready job several times (~2 600 at
-    # once, ~75 ms a round): the same choice by one sort (cvbvs/pipeline/scheduling.py).
+    # once): the same choice by one sort (cvbvs/pipeline/scheduling.py).
     from cvbvs.pipeline import scheduling
 
     if config["job_selection"] == "priority":
