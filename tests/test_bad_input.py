@@ -57,8 +57,8 @@ def _profile(section, **changes):
 CASES = {
     "unknown-top-level-key": (_top(colour="red"), None,
                               "colour: unknown top-level key",
-                              "allowed: ['kernel', 'workers', 'only', 'settings', 'studies', 'basins', "
-                              "'continuation']"),
+                              "allowed: ['kernel', 'workers', 'job_selection', 'only', "
+                              "'settings', 'studies', 'basins', 'continuation']"),
     "unknown-study-key": (_study("kbN", colour="red"), None,
                           "studies.kbN.colour: unknown key",
                           "allowed: ['batch', 'continuation', 'description', "),
