@@ -17,9 +17,10 @@ it is not transient or undecided and its row is resolved in the book's sense
 (:mod:`cvbvs.report.dynamics`): at most :data:`~cvbvs.report.dynamics.UNRESOLVED_ROW` of the
 row's fixed cells are transient or undecided, and the slowest mode of the linearised system
 decays by at least :data:`~cvbvs.report.dynamics.SETTLED_EFOLDS` e-folds over the transient
-periods at its omega (from the results tree's book ``parameters.json``, ``--parameters``;
-without that file only the first test is applied, and a warning says so).  Printed: a line per map; written: every differing cell as a markdown
-table (``--report``).  Last line: ``RESULT cells=<n> rows=<n> label_agreement=<equal/all>
+periods at its omega (:func:`~cvbvs.report.dynamics.unresolved_rows`; from the results
+tree's book ``parameters.json``, ``--parameters``; without that file only the first test is
+applied, and a warning says so).  Printed: a line per map; written: every differing cell as
+a markdown table (``--report``).  Last line: ``RESULT cells=<n> rows=<n> label_agreement=<equal/all>
 resolved_agreement=<equal/resolved> differ_resolved=<n> differ_unresolved=<n>
 fixed_cpu_s=<CPU seconds of the fixed runs, recorded when they ran>``.
 """
@@ -44,7 +45,7 @@ sys.path.insert(0, str(ROOT))
 from cvbvs.analysis.regime_map import map_rows  # noqa: E402
 from cvbvs.pipeline import paths  # noqa: E402
 from cvbvs.report.dynamics import (SETTLED_EFOLDS, UNRESOLVED_CODES, UNRESOLVED_ROW,  # noqa: E402
-                                   label_of, settling_efolds)
+                                   label_of, settling_efolds, unresolved_rows)
 
 PERIODIC_MAX = 100  #: motion codes 1..99 are period-k (label_of)
 
@@ -145,7 +146,7 @@ def compare_row(study: str, fixed, settled, efolds: float = np.inf) -> dict:
     fm, fk = (np.asarray(fixed[v].values).astype(int) for v in ("motion", "motion_period"))
     sm, sk = (np.asarray(settled[v].values).astype(int) for v in ("motion", "motion_period"))
     unresolved = np.isin(fm, list(UNRESOLVED_CODES))
-    row_resolved = bool(unresolved.mean() <= UNRESOLVED_ROW and efolds >= SETTLED_EFOLDS)
+    row_resolved = not unresolved_rows(fm, [efolds])[0]
     resolved = ~unresolved & row_resolved
     equal = (fm == sm) & (fk == sk)
     fl, sl = (np.asarray(d["lyapunov_per_period"].values, dtype=float)
@@ -168,7 +169,7 @@ def total(rows: list[dict]) -> dict:
                                                   "equal_resolved")}
     return {**out, "rows": len(rows), "differing": diff,
             "rows_unresolved": sum(not r["row_resolved"] for r in rows),
-            "rows_unsettled": sum(not r.get("row_settles", True) for r in rows),
+            "rows_unsettled": sum(not r["row_settles"] for r in rows),
             "differ_resolved": sum(c["resolved"] for c in diff),
             "differ_unresolved": sum(not c["resolved"] for c in diff)}
 
@@ -179,8 +180,8 @@ def _fraction(n: int, of: int) -> str:
 
 def report_markdown(per_map: dict[str, dict], header: str) -> str:
     lines = ["# Regime maps: settled against fixed-length labels", "", header, "",
-             "| map | rows | unresolved rows (by linear decay) | cells | equal | resolved cells | "
-             "differing, resolved | differing, unresolved |",
+             "| map | rows | unresolved rows (by linear decay) | cells | equal | "
+             "resolved cells | differing, resolved | differing, unresolved |",
              "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for name, t in per_map.items():
         lines.append(f"| {name} | {t['rows']} | {t['rows_unresolved']} "

@@ -22,7 +22,8 @@ other run keeps Snakemake's.
 
 from __future__ import annotations
 
-from typing import Any, Iterable, Mapping
+from operator import attrgetter
+from typing import Iterable, Mapping
 
 
 def select_by_priority(jobs: Iterable, free: Mapping[str, int]) -> list:
@@ -31,7 +32,7 @@ def select_by_priority(jobs: Iterable, free: Mapping[str, int]) -> list:
     each one that fits."""
     free = dict(free)
     chosen = []
-    for job in sorted(jobs, key=_priority, reverse=True):  # stable: ties keep their order
+    for job in sorted(jobs, key=attrgetter("priority"), reverse=True):  # stable: ties keep order
         need = job.scheduler_resources
         wants = {name: need.get(name, 0) for name in free}
         if all(n <= free[name] for name, n in wants.items() if n > 0):
@@ -43,18 +44,17 @@ def select_by_priority(jobs: Iterable, free: Mapping[str, int]) -> list:
     return chosen
 
 
-def _priority(job) -> Any:
-    return job.priority
-
-
 def applies(workflow) -> bool:
     """Whether this run's job selection is the greedy one :func:`select_by_priority` equals:
-    local, greedy with greediness 1 and rewards by priority alone, no job-rate limit."""
+    local, greedy with greediness 1 and rewards by priority alone, no job-rate limit, and
+    the scheduler has what :func:`install`'s selector uses (Snakemake 9.27's internals)."""
     scheduler = getattr(workflow, "scheduler", None)
     selector = getattr(scheduler, "_scheduler", None)
     settings = getattr(selector, "settings", None)
     return bool(workflow.local_exec and scheduler is not None
                 and getattr(scheduler, "job_rate_limiter", None) is None
+                and all(hasattr(scheduler, name) for name in
+                        ("_lock", "resources", "validate_job", "update_available_resources"))
                 and type(selector).__module__ == "snakemake.scheduling.greedy"
                 and getattr(settings, "greediness", None) == 1
                 and getattr(settings, "omit_prioritize_by_temp_and_input", False))

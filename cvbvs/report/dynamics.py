@@ -65,6 +65,15 @@ def settling_efolds(record: dict, transient_periods: float) -> dict[float, float
     return out
 
 
+def unresolved_rows(codes, row_efolds) -> np.ndarray:
+    """Which rows of motion ``codes`` (a row per omega) are unresolved: more than
+    :data:`UNRESOLVED_ROW` of their cells transient or undecided, or their slowest linear
+    mode decays by fewer than :data:`SETTLED_EFOLDS` e-folds over the transient
+    (``row_efolds``, one per row: :func:`settling_efolds`)."""
+    unresolved = np.isin(np.atleast_2d(codes), list(UNRESOLVED_CODES))
+    return (unresolved.mean(axis=1) > UNRESOLVED_ROW) | (np.asarray(row_efolds) < SETTLED_EFOLDS)
+
+
 def map_summary(m, record: dict | None = None) -> dict[str, Any]:
     """Counts, the rich cells' extent, the largest Lyapunov exponent, and rows with rich
     motion inside the paper's parameter range and omegas.  ``record``: the study's entry of
@@ -79,8 +88,9 @@ def map_summary(m, record: dict | None = None) -> dict[str, Any]:
         transient = np.inf
     unresolved = np.isin(codes, list(UNRESOLVED_CODES))
     efolds = settling_efolds(record or {}, transient)
-    unsettled = np.array([efolds.get(float(w), np.inf) < SETTLED_EFOLDS for w in omegas])
-    bad_rows = (unresolved.mean(axis=1) > UNRESOLVED_ROW) | unsettled
+    row_efolds = np.array([efolds.get(float(w), np.inf) for w in omegas])
+    unsettled = row_efolds < SETTLED_EFOLDS
+    bad_rows = unresolved_rows(codes, row_efolds)
     rich_all = rich_mask(codes)
     rich = rich_all & ~bad_rows[:, None]
     counts: dict[str, int] = {}
