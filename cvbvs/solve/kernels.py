@@ -40,8 +40,9 @@ STATUS_UNBOUNDED = 1
 
 
 @njit(cache=True)
-def _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, out):
-    """out = f_static + f_dyn sin(omega tau) - g(q, q'): every non-linear or forcing term.
+def _load_and_cubic(z, sin_t, m, phi_b, f_static, f_dyn, veh, ce, cp, out):
+    """out = f_static + f_dyn sin(omega tau) - g(q, q'): every non-linear or forcing term
+    (``sin_t`` = sin(omega tau), from :func:`_load_phases`).
 
     The foundation's cubic is evaluated at q collocation points (``ce``, ``cp``: the (q, n)
     evaluate and kbN-scaled project matrices of cvbvs.galerkin.CubicCollocation): 4 n q flops.
@@ -58,9 +59,8 @@ def _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, out):
     de = z[m + 1] - z[m]
     tire = veh[0] * d * d * d + veh[1] * dd * dd * dd
     susp = veh[2] * e * e * e + veh[3] * de * de * de
-    s = np.sin(omega * tau)
     for r in range(m):
-        out[r] = f_static[r] + f_dyn[r] * s
+        out[r] = f_static[r] + f_dyn[r] * sin_t
     out[0] -= tire - susp
     out[1] -= susp
     for p in range(ce.shape[0]):
@@ -117,61 +117,90 @@ def _linear_derivative(z, r, m, MiK, MiC, Mi, dz):
         dz[m + a] = acc
 
 
+# The matrix-vector products of ETDRK4 take the transposed matrices (C-ordered, ``MT[j, i] =
+# M[i, j]``, from :func:`_transposed`) and run column by column, the innermost loop along a
+# contiguous column: each output element still sums its products in the order j = 0, 1, ..
+# from the same start, so the results are the row-by-row dot products' bit for bit, but LLVM
+# vectorises the loop across output elements under strict IEEE arithmetic (a dot product it
+# cannot).  Measured with the JIT at n = 2 (benchmarks/core.py --only a / s --against
+# 0c5d6b5, with the shared sine and due-step counters below): a plain step 0.83, a step with
+# its tangent 0.73 of the row-by-row kernel's time; at n = 12, 33, 49 about 0.6.
+
+
 @njit(cache=True)
-def _stage(base, Q, r, out):
-    """out = base + Q r (one fused pass)."""
+def _matvec(MT, x, out):
+    """out = M x."""
     for i in range(out.shape[0]):
-        acc = base[i]
-        for j in range(r.shape[0]):
-            acc += Q[i, j] * r[j]
-        out[i] = acc
+        out[i] = 0.0
+    for j in range(x.shape[0]):
+        xj = x[j]
+        for i in range(out.shape[0]):
+            out[i] += MT[j, i] * xj
 
 
 @njit(cache=True)
-def _stage_c(E2, x, Q, r_b, r_0, out):
-    """out = E2 x + Q (2 r_b - r_0), ETDRK4's third stage, in one pass."""
+def _stage(base, QT, r, out):
+    """out = base + Q r."""
     for i in range(out.shape[0]):
-        acc = 0.0
-        for j in range(x.shape[0]):
-            acc += E2[i, j] * x[j]
-        for j in range(r_b.shape[0]):
-            acc += Q[i, j] * (2.0 * r_b[j] - r_0[j])
-        out[i] = acc
+        out[i] = base[i]
+    for j in range(r.shape[0]):
+        rj = r[j]
+        for i in range(out.shape[0]):
+            out[i] += QT[j, i] * rj
 
 
 @njit(cache=True)
-def _etd_update(E, x, F1, F2, F3, r0, r1, r2, r3, out):
-    """out = E x + F1 r0 + 2 F2 (r1 + r2) + F3 r3, ETDRK4's update, in one pass."""
-    for i in range(out.shape[0]):
-        acc = 0.0
-        for j in range(x.shape[0]):
-            acc += E[i, j] * x[j]
-        for j in range(r0.shape[0]):
-            acc += F1[i, j] * r0[j] + 2.0 * F2[i, j] * (r1[j] + r2[j]) + F3[i, j] * r3[j]
-        out[i] = acc
+def _stage_c(E2T, x, QT, r_b, r_0, out):
+    """out = E2 x + Q (2 r_b - r_0), ETDRK4's third stage."""
+    _matvec(E2T, x, out)
+    for j in range(r_b.shape[0]):
+        sj = 2.0 * r_b[j] - r_0[j]
+        for i in range(out.shape[0]):
+            out[i] += QT[j, i] * sj
 
 
 @njit(cache=True)
-def _matvec(Mat, x, out):
-    for i in range(Mat.shape[0]):
-        acc = 0.0
-        for j in range(Mat.shape[1]):
-            acc += Mat[i, j] * x[j]
-        out[i] = acc
+def _etd_update(ET, x, F1T, F2T, F3T, r0, r1, r2, r3, out):
+    """out = E x + F1 r0 + 2 F2 (r1 + r2) + F3 r3, ETDRK4's update."""
+    _matvec(ET, x, out)
+    for j in range(r0.shape[0]):
+        a0 = r0[j]
+        a12 = r1[j] + r2[j]
+        a3 = r3[j]
+        for i in range(out.shape[0]):
+            out[i] += F1T[j, i] * a0 + 2.0 * F2T[j, i] * a12 + F3T[j, i] * a3
+
+
+@njit(cache=True)
+def _transposed(lin, m):
+    """ETDRK4's matrices in the ``lin`` stack, transposed and C-ordered for :func:`_matvec`:
+    exp(hA), exp(hA/2), Q, F1, F2, F3."""
+    return (np.ascontiguousarray(lin[LIN_E].T), np.ascontiguousarray(lin[LIN_E2].T),
+            np.ascontiguousarray(lin[LIN_Q, :, :m].T),
+            np.ascontiguousarray(lin[LIN_F1, :, :m].T),
+            np.ascontiguousarray(lin[LIN_F2, :, :m].T),
+            np.ascontiguousarray(lin[LIN_F3, :, :m].T))
 
 
 @njit(cache=True, forceinline=True)
-def _record(s, z, poincare_start, steps_per_period, poincare, dense_start, dense_stride,
-            dense):
-    """Store the state of step ``s`` in the Poincare and dense records if it is due there."""
-    if s >= poincare_start and (s - poincare_start) % steps_per_period == 0:
-        k = (s - poincare_start) // steps_per_period
-        if k < poincare.shape[0]:
-            poincare[k, :] = z
-    if s >= dense_start and (s - dense_start) % dense_stride == 0:
-        k = (s - dense_start) // dense_stride
-        if k < dense.shape[0]:
-            dense[k, :] = z
+def _first_due(s, start, stride):
+    """The first step >= s of the steps start + k stride (k >= 0)."""
+    if s <= start:
+        return start
+    return start + (s - start + stride - 1) // stride * stride
+
+
+@njit(cache=True, forceinline=True)
+def _record(s, z, start, stride, record, due):
+    """Store the state of step ``s`` in ``record[k]`` if s = start + k stride, the step ``due``
+    (from :func:`_first_due`), and return the next due step.  Counting down to the next due
+    step instead of testing s - start modulo stride saves the step two integer divisions."""
+    if s != due:
+        return due
+    k = (s - start) // stride
+    if k < record.shape[0]:
+        record[k, :] = z
+    return due + stride
 
 
 @njit(cache=True, forceinline=True)
@@ -184,18 +213,25 @@ def _renormalise(k, tangent, log_growth):
 
 
 @njit(cache=True, forceinline=True)
+def _load_phases(tau, h, omega):
+    """sin(omega t) at a step's start, middle and end: the two middle stages share one."""
+    return np.sin(omega * tau), np.sin(omega * (tau + 0.5 * h)), np.sin(omega * (tau + h))
+
+
+@njit(cache=True, forceinline=True)
 def _etdrk4_step(z, tau, h, m, omega, E, E2, Q, F1, F2, F3, phi_b, f_static, f_dyn,
                  veh, ce, cp, w, a, b, c, r0, r1, r2, r3, znew):
     """One ETDRK4 step (Cox & Matthews 2002) into ``znew``; leaves the stages a, b, c and
     their forces r0..r3 for :func:`_etdrk4_tangent`.  w = exp(hA/2) z is shared by a, b."""
+    sin_0, sin_half, sin_1 = _load_phases(tau, h, omega)
     _matvec(E2, z, w)
-    _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r0)
+    _load_and_cubic(z, sin_0, m, phi_b, f_static, f_dyn, veh, ce, cp, r0)
     _stage(w, Q, r0, a)  # a = E2 z + Q r(z)
-    _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r1)
+    _load_and_cubic(a, sin_half, m, phi_b, f_static, f_dyn, veh, ce, cp, r1)
     _stage(w, Q, r1, b)  # b = E2 z + Q r(a)
-    _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r2)
+    _load_and_cubic(b, sin_half, m, phi_b, f_static, f_dyn, veh, ce, cp, r2)
     _stage_c(E2, a, Q, r2, r0, c)  # c = E2 a + Q (2 r(b) - r(z))
-    _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r3)
+    _load_and_cubic(c, sin_1, m, phi_b, f_static, f_dyn, veh, ce, cp, r3)
     _etd_update(E, z, F1, F2, F3, r0, r1, r2, r3, znew)
 
 
@@ -220,19 +256,20 @@ def _rk4_stages(z, tau, h, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, 
     """The classical RK4 stages: intermediate states a, b, c and slopes k1..k4 (z unchanged,
     so that :func:`_rk4_tangent` can use the same stages before :func:`_rk4_update`)."""
     N = z.shape[0]
-    _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r0)
+    sin_0, sin_half, sin_1 = _load_phases(tau, h, omega)
+    _load_and_cubic(z, sin_0, m, phi_b, f_static, f_dyn, veh, ce, cp, r0)
     _linear_derivative(z, r0, m, MiK, MiC, Mi, k1)
     for i in range(N):
         a[i] = z[i] + 0.5 * h * k1[i]
-    _load_and_cubic(a, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r1)
+    _load_and_cubic(a, sin_half, m, phi_b, f_static, f_dyn, veh, ce, cp, r1)
     _linear_derivative(a, r1, m, MiK, MiC, Mi, k2)
     for i in range(N):
         b[i] = z[i] + 0.5 * h * k2[i]
-    _load_and_cubic(b, tau + 0.5 * h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r2)
+    _load_and_cubic(b, sin_half, m, phi_b, f_static, f_dyn, veh, ce, cp, r2)
     _linear_derivative(b, r2, m, MiK, MiC, Mi, k3)
     for i in range(N):
         c[i] = z[i] + h * k3[i]
-    _load_and_cubic(c, tau + h, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r3)
+    _load_and_cubic(c, sin_1, m, phi_b, f_static, f_dyn, veh, ce, cp, r3)
     _linear_derivative(c, r3, m, MiK, MiC, Mi, k4)
 
 
@@ -296,12 +333,7 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
     MiK = lin[LIN_MIK, :m, :m]
     MiC = lin[LIN_MIC, :m, :m]
     Mi = lin[LIN_MI, :m, :m]
-    E = lin[LIN_E]
-    E2 = lin[LIN_E2]
-    Q = lin[LIN_Q, :, :m]
-    F1 = lin[LIN_F1, :, :m]
-    F2 = lin[LIN_F2, :, :m]
-    F3 = lin[LIN_F3, :, :m]
+    E, E2, Q, F1, F2, F3 = _transposed(lin, m)
     info[0] = STATUS_OK
     with_tangent = tangent.shape[0] == N
     # stage values of the state (a, b, c) and of the tangent (da, db, dc), forces r*, dr*
@@ -331,14 +363,18 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
     t2 = np.empty(N)
     t3 = np.empty(N)
     t4 = np.empty(N)
+    poincare_due = _first_due(step0, poincare_start, steps_per_period)
+    dense_due = _first_due(step0, dense_start, dense_stride)
+    # renormalised at s > renorm_start and s > step0: a chained call's first step is the
+    # previous call's last, renormalised there already (again here, it would overwrite that
+    # log growth with log 1 = 0)
+    renorm_due = _first_due(max(step0, renorm_start) + 1, renorm_start, renorm_stride)
     for s in range(step0, step1 + 1):
-        _record(s, z, poincare_start, steps_per_period, poincare, dense_start, dense_stride,
-                dense)
-        # s > step0: a chained call's first step is the previous call's last, renormalised
-        # there already (again here, it would overwrite that log growth with log 1 = 0)
-        if (with_tangent and s > renorm_start and s > step0
-                and (s - renorm_start) % renorm_stride == 0):
+        poincare_due = _record(s, z, poincare_start, steps_per_period, poincare, poincare_due)
+        dense_due = _record(s, z, dense_start, dense_stride, dense, dense_due)
+        if with_tangent and s == renorm_due:
             _renormalise((s - renorm_start) // renorm_stride - 1, tangent, log_growth)
+            renorm_due += renorm_stride
         if s == step1:
             break
         tau = tau0 + s * h
@@ -546,6 +582,7 @@ def integrate_variational(z, step0, step1, h, tau0, omega, method, lin, phi_b, f
     F1 = lin[LIN_F1, :, :m]
     F2 = lin[LIN_F2, :, :m]
     F3 = lin[LIN_F3, :, :m]
+    ET, E2T, QT, F1T, F2T, F3T = _transposed(lin, m)  # for the state's step
     info[0] = STATUS_OK
     a = np.empty(N)
     b = np.empty(N)
@@ -576,14 +613,16 @@ def integrate_variational(z, step0, step1, h, tau0, omega, method, lin, phi_b, f
     S = np.empty((m, k))
     dy = np.empty(k)
     dv = np.empty(k)
+    poincare_due = _first_due(step0, poincare_start, steps_per_period)
+    dense_due = _first_due(step0, dense_start, dense_stride)
     for s in range(step0, step1 + 1):
-        _record(s, z, poincare_start, steps_per_period, poincare, dense_start, dense_stride,
-                dense)
+        poincare_due = _record(s, z, poincare_start, steps_per_period, poincare, poincare_due)
+        dense_due = _record(s, z, dense_start, dense_stride, dense, dense_due)
         if s == step1:
             break
         tau = tau0 + s * h
         if method == 0:
-            _etdrk4_step(z, tau, h, m, omega, E, E2, Q, F1, F2, F3, phi_b, f_static,
+            _etdrk4_step(z, tau, h, m, omega, ET, E2T, QT, F1T, F2T, F3T, phi_b, f_static,
                          f_dyn, veh, ce, cp, w, a, b, c, r0, r1, r2, r3, znew)
             _etdrk4_tangent_matrix(z, a, b, c, tangents, m, E, E2, Q, F1, F2, F3, phi_b,
                                    veh, ce, cp, dW, DA, DB, DC, D0, D1, D2, D3, S, Vnew,
