@@ -1,5 +1,7 @@
 """Pieces of the integrator checked against independent implementations."""
 
+import sys
+
 import numpy as np
 import pytest
 import scipy.linalg
@@ -51,7 +53,8 @@ def test_ahead_of_time_kernel_gives_the_jit_result(tmp_path, monkeypatch):
     for name, fn in (("aot", module.integrate_steps), ("jit", jit_kernel)):
         monkeypatch.setattr("cvbvs.solve.integrate.kernel", lambda fn=fn, name=name: (fn, name))
         results[name] = run(s, settings).poincare
-    np.testing.assert_allclose(results["aot"], results["jit"], rtol=1e-12, atol=0)
+    # the same bits: the host build and the JIT compile the same operations, in order
+    np.testing.assert_array_equal(results["aot"], results["jit"])
     # and the state-and-tangent-matrix kernel of shooting
     from cvbvs.solve.kernels import integrate_variational as jit_variational
     from cvbvs.solve.shooting import PeriodMap
@@ -62,9 +65,16 @@ def test_ahead_of_time_kernel_gives_the_jit_result(tmp_path, monkeypatch):
         monkeypatch.setattr("cvbvs.solve.integrate.variational_kernel",
                             lambda fn=fn, name=name: (fn, name))
         jacobians[name] = PeriodMap(s, steps_per_period=256)(z0, jacobian=True).jacobian
-    np.testing.assert_allclose(jacobians["aot"], jacobians["jit"], rtol=1e-12, atol=1e-300)
-    # a build of other source is not served
+    np.testing.assert_array_equal(jacobians["aot"], jacobians["jit"])
+    # a build of other source is not served, nor one for another processor
+    name = aot.module_name()
     monkeypatch.setattr(aot, "module_name", lambda: "_cvbvs_kernels_000000000000")
+    assert aot.load(tmp_path) is None
+    monkeypatch.setattr(aot, "module_name", lambda: name)
+    monkeypatch.delitem(sys.modules, name)
+    assert aot.load(tmp_path) is not None
+    monkeypatch.delitem(sys.modules, name)
+    monkeypatch.setattr(aot, "host_processor", lambda: "another processor")
     assert aot.load(tmp_path) is None
 
 
