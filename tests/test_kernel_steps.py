@@ -102,3 +102,42 @@ def test_record_stores_the_due_steps():
     expect = [kernel_steps(s, z0, h, "etdrk4", n) for n in (64, 128, 192, 100, 110, 120, 130)]
     np.testing.assert_array_equal(poincare, expect[:3])
     np.testing.assert_array_equal(dense, expect[3:])
+
+
+def _in_order(M, x, start=None):
+    """M x summed element by element in index order, from ``start`` (0 by default), in plain
+    Python floats: the row-by-row dot products the kernel's results must equal bit for bit."""
+    out = []
+    for i in range(M.shape[0]):
+        acc = 0.0 if start is None else float(start[i])
+        for j in range(M.shape[1]):
+            acc += float(M[i, j]) * float(x[j])
+        out.append(acc)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("rows, cols", [(8, 8), (8, 4), (102, 102), (102, 51), (7, 3)])
+def test_column_products_are_the_row_sums_bit_for_bit(rows, cols):
+    """The kernel's column-by-column products (vectorised across elements) must sum each
+    element in index order, as a dot product does: the same bits whatever the vector width.
+    Reassociated sums (fastmath, pairwise) fail here at the last bit."""
+    from cvbvs.solve.kernels import _etd_update, _matvec, _stage, _stage_c
+
+    rng = np.random.default_rng(rows * 1000 + cols)
+    M, Q, F1, F2, F3 = (rng.standard_normal((rows, n)) for n in (rows, cols, cols, cols, cols))
+    x, base = rng.standard_normal(rows), rng.standard_normal(rows)
+    r0, r1, r2, r3 = (rng.standard_normal(cols) for _ in range(4))
+    T = np.ascontiguousarray
+    out = np.empty(rows)
+    _matvec(T(M.T), x, out)
+    np.testing.assert_array_equal(out, _in_order(M, x))
+    _stage(base, T(Q.T), r0, out)
+    np.testing.assert_array_equal(out, _in_order(Q, r0, start=base))
+    _stage_c(T(M.T), x, T(Q.T), r1, r0, out)
+    np.testing.assert_array_equal(out, _in_order(Q, 2.0 * r1 - r0, start=_in_order(M, x)))
+    _etd_update(T(M.T), x, T(F1.T), T(F2.T), T(F3.T), r0, r1, r2, r3, out)
+    expected = _in_order(M, x)
+    for i in range(rows):
+        for j in range(cols):
+            expected[i] += F1[i, j] * r0[j] + 2.0 * F2[i, j] * (r1[j] + r2[j]) + F3[i, j] * r3[j]
+    np.testing.assert_array_equal(out, expected)
