@@ -333,7 +333,7 @@ def integrate_steps(z, step0, step1, h, tau0, omega, method, lin, phi_b, f_stati
     MiK = lin[LIN_MIK, :m, :m]
     MiC = lin[LIN_MIC, :m, :m]
     Mi = lin[LIN_MI, :m, :m]
-    E, E2, Q, F1, F2, F3 = _transposed(lin, m)
+    E, E2, Q, F1, F2, F3 = _transposed(lin, m)  # transposed, as the products take them
     info[0] = STATUS_OK
     with_tangent = tangent.shape[0] == N
     # stage values of the state (a, b, c) and of the tangent (da, db, dc), forces r*, dr*
