@@ -211,7 +211,8 @@ def test_collocation_kernel_force_matches_numpy():
     z = rng.normal(size=2 * m) * 1e-5
     dz = rng.normal(size=2 * m)
     out = np.empty(m)
-    _load_and_cubic(z, 0.3, m, system.omega_tau, phi_b, f_static, f_dyn, veh, ce, cp, out)
+    _load_and_cubic(z, np.sin(system.omega_tau * 0.3), m, phi_b, f_static, f_dyn, veh, ce, cp,
+                    out)
     want = (system.f_static + system.f_dyn * np.sin(system.omega_tau * 0.3)
             - system.internal_cubic(z[:m], z[m:]))
     np.testing.assert_allclose(out, want, rtol=1e-13, atol=1e-13 * np.abs(want).max())
