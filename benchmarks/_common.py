@@ -319,21 +319,25 @@ def tensor_kernel(revision: str = TENSOR_REVISION):
 
 class kernel_swapped:
     """Context manager: :func:`cvbvs.solve.integrate.advance` calls ``function`` (a kernel of
-    the same flat signature, e.g. :func:`kernel_from_git`) inside it."""
+    the same flat signature, e.g. :func:`kernel_from_git`) inside it, and
+    :func:`~cvbvs.solve.integrate.advance_variational` calls ``variational`` if given."""
 
-    def __init__(self, function, label: str = "swapped"):
-        self.choice = (function, label)
+    def __init__(self, function, label: str = "swapped", variational=None):
+        self.choices = {"kernel": (function, label)}
+        if variational is not None:
+            self.choices["variational_kernel"] = (variational, label)
 
     def __enter__(self):
         from cvbvs.solve import integrate
 
         self._names = integrate.__dict__
-        self._saved = self._names["kernel"]
-        self._names["kernel"] = lambda: self.choice
+        self._saved = {name: self._names[name] for name in self.choices}
+        for name, choice in self.choices.items():
+            self._names[name] = lambda choice=choice: choice
         return self
 
     def __exit__(self, *exc):
-        self._names["kernel"] = self._saved
+        self._names.update(self._saved)
         return False
 
 

@@ -37,6 +37,8 @@ from pathlib import Path
 
 import numpy as np
 
+from _common import kernel_swapped
+
 ROOT = Path(__file__).resolve().parents[1]
 CASES = (("literal", {"omega": 1.95}), ("literal", {"omega": 1.95, "n_modes": 12}),
          ("light-beam", {"omega": 3.0}), ("diagnostic", {}))
@@ -59,24 +61,9 @@ def load_build(directory: str):
     return module
 
 
-class using:
-    """Inside it, :mod:`cvbvs.solve.integrate` calls the kernels of ``module``."""
-
-    def __init__(self, module):
-        self.module = module
-
-    def __enter__(self):
-        from cvbvs.solve import integrate
-
-        self.saved = integrate.kernel, integrate.variational_kernel
-        integrate.kernel = lambda: (self.module.integrate_steps, "aot")
-        integrate.variational_kernel = lambda: (self.module.integrate_variational, "aot")
-
-    def __exit__(self, *exc):
-        from cvbvs.solve import integrate
-
-        integrate.kernel, integrate.variational_kernel = self.saved
-        return False
+def using(module) -> kernel_swapped:
+    """Inside it, :mod:`cvbvs.solve.integrate` calls the kernels of the build ``module``."""
+    return kernel_swapped(module.integrate_steps, "aot", module.integrate_variational)
 
 
 def path_outputs(start, stepper, spp):
