@@ -212,7 +212,7 @@ def check_jacobian(system: System, jac, z: np.ndarray) -> float:
 def _rhs_nb(tau, z, m, omega, MiK, MiC, Mi, phi_b, f_static, f_dyn, veh, ce, cp):
     """System.rhs compiled: the kernel's own force routine and linear part (no copy of them)."""
     r = np.empty(m)
-    _load_and_cubic(z, tau, m, omega, phi_b, f_static, f_dyn, veh, ce, cp, r)
+    _load_and_cubic(z, np.sin(omega * tau), m, phi_b, f_static, f_dyn, veh, ce, cp, r)
     out = np.empty(2 * m)
     _linear_derivative(z, r, m, MiK, MiC, Mi, out)
     return out
