@@ -88,6 +88,22 @@ def test_save_png_and_vector(tmp_path):
     assert paths == [tmp_path / "f.pdf"]
 
 
+def test_the_same_figure_gives_the_same_files(tmp_path):
+    # no time of saving in the vector formats (matplotlib writes one unless told not to)
+    def draw(stem, tagged):
+        fig = st.new_figure(2, 2)
+        fig.add_subplot().plot([0, 1], [0, 1])
+        if tagged:
+            fig.cvbvs_source = "study omega=1.95 commit=abc"
+        return st.save(fig, stem, formats=("png", "svg", "pdf"))
+
+    for tagged in (False, True):
+        first = draw(tmp_path / f"a{tagged}" / "figure", tagged)
+        second = draw(tmp_path / f"b{tagged}" / "figure", tagged)
+        for a, b in zip(first, second):
+            assert a.read_bytes() == b.read_bytes(), a.suffix
+
+
 def test_styled_leaves_global_rcparams_alone():
     import matplotlib as mpl
 

@@ -69,6 +69,7 @@ RC: dict[str, Any] = {
     "savefig.bbox": "tight",
     "savefig.pad_inches": 0.03,
     "svg.fonttype": "none",
+    "svg.hashsalt": "cvbvs",  # the ids of markers and clips: from the figure, not random
     "pdf.fonttype": 42,
     "figure.dpi": DPI,
     "figure.constrained_layout.h_pad": 0.03,
@@ -389,16 +390,17 @@ def save(fig: Figure, stem: str | Path, formats: Iterable[str] = ("png", VECTOR_
     return out
 
 
-def _metadata(fig: Figure, fmt: str) -> dict[str, str] | None:
+def _metadata(fig: Figure, fmt: str) -> dict[str, str | None] | None:
+    """The file's metadata: the studies it shows (:func:`tag_source`), and no date in the
+    vector formats (matplotlib writes the time of saving there unless told not to, so the
+    same figure drawn twice gave two different files)."""
     info = getattr(fig, "cvbvs_source", None)
-    if not info:
-        return None
-    if fmt == "png":
-        return {"Description": info}
+    if fmt == "png":  # no date by default
+        return {"Description": info} if info else None
     if fmt == "svg":
-        return {"Description": info}
+        return {"Date": None, **({"Description": info} if info else {})}
     if fmt == "pdf":
-        return {"Subject": info}
+        return {"CreationDate": None, **({"Subject": info} if info else {})}
     return None
 
 
