@@ -124,6 +124,8 @@ def main() -> None:
     parser.add_argument("--cores", type=int, default=2)
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
+    if args.cores < 1 or args.repeats < 1:
+        parser.error("--cores and --repeats must be >= 1")
     project = args.project.resolve()
     if not (project / "results" / "book").is_dir():
         raise SystemExit(f"{project}: no finished run of the whole config (results/book)")
